@@ -113,6 +113,8 @@ struct Timed {
     newton_iterations_per_step: f64,
     /// Contact Jacobian factorisations per step (flexible casing).
     factorisations_per_step: f64,
+    /// Active-set solves that fell back to the exact Jacobian (flexible casing).
+    exact_jacobian_fallbacks: usize,
 }
 
 fn timed(sc: &RubScenario) -> anyhow::Result<Timed> {
@@ -127,6 +129,7 @@ fn timed(sc: &RubScenario) -> anyhow::Result<Timed> {
         max_whirl_radius_m: run.truth.max_whirl_radius_m,
         newton_iterations_per_step: run.stats.newton_iterations as f64 / run.stats.steps as f64,
         factorisations_per_step: run.stats.jacobian_factorisations as f64 / run.stats.steps as f64,
+        exact_jacobian_fallbacks: run.stats.exact_jacobian_fallbacks,
     })
 }
 
@@ -197,13 +200,14 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     println!(
         "  flexible casing (mu {BENCH_FRICTION}): {flex_rate:.2} simulated s per wall s stepping \
          ({:.3} s wall; contact fraction {:.3}, {}, max whirl {:.2} mm; per step {:.2} Newton \
-         iterations, {:.2} Jacobian factorisations)",
+         iterations, {:.2} Jacobian factorisations, {} exact-Jacobian fallbacks)",
         flex_stepping_s,
         flex.contact_fraction,
         flex.regime,
         1e3 * flex.max_whirl_radius_m,
         flex.newton_iterations_per_step,
-        flex.factorisations_per_step
+        flex.factorisations_per_step,
+        flex.exact_jacobian_fallbacks
     );
     println!(
         "  casing build: reduction {reduction_s:.3} s (cached per process), solver plant {plant_s:.3} s \

@@ -28,6 +28,7 @@ pub use friction::Friction;
 pub use geometry::ClearanceGeometry;
 pub use multi_node::{
     DiskKinematics, NodeContact, NodeContactJacobian, node_contact_force, node_contact_jacobian,
+    node_contact_principal_stiffness,
 };
 pub use rigid_ring::RigidRing;
 

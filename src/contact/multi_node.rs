@@ -143,6 +143,41 @@ pub fn node_contact_jacobian(
     )
 }
 
+/// The principal part of the node law's stiffness ∂F/∂(p_node − p_disk)
+/// as a rank-one dyad p qᵀ: with q = n̂ and p = k_c (n̂ + μ sgn_ε(v_rel) t̂),
+/// it is the change of the normal force k_c·d along n̂ carried into the
+/// normal and friction directions. The full stiffness
+/// ([`node_contact_jacobian`]) adds the turning of n̂ and t̂ (terms of size
+/// N/r and μN/r, a fraction d/r ≈ 1e-3 of k_c for a rim radius r and a
+/// penetration d) and the slip dependence of the regularised sign (of size
+/// μ N ε²/v_rel³, negligible while the rim slides much faster than ε).
+/// `None` out of contact.
+pub fn node_contact_principal_stiffness(
+    disk: &DiskKinematics,
+    node_m: Vec2,
+    node_v: Vec2,
+    stiffness_n_per_m: f64,
+    friction: &Friction,
+) -> Option<(Vec2, Vec2)> {
+    let c = node_contact_force(disk, node_m, node_v, stiffness_n_per_m, friction);
+    if c.normal_n <= 0.0 {
+        return None;
+    }
+    let rel = [
+        node_m[0] - disk.position_m[0],
+        node_m[1] - disk.position_m[1],
+    ];
+    let r = dot(rel, rel).sqrt();
+    let n = [rel[0] / r, rel[1] / r];
+    let t = tangent(n);
+    let mu_s = friction.coefficient * friction.sign(c.slip_m_per_s);
+    let p = [
+        stiffness_n_per_m * (n[0] + mu_s * t[0]),
+        stiffness_n_per_m * (n[1] + mu_s * t[1]),
+    ];
+    Some((p, n))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,5 +284,33 @@ mod tests {
             &f,
         );
         assert!(c.slip_m_per_s < 0.0 && c.force_n[1] > 0.0, "{c:?}");
+    }
+
+    /// The principal dyad differs from the full stiffness by the turning of
+    /// the contact frame alone: |Jp − p qᵀ| ≤ (1 + μ)·N/r entrywise (the
+    /// two geometric terms of the doc, N = k_c d), here with d = 3.5 mm on
+    /// a 0.19 m rim, a sliding contact (19 m/s ≫ ε), so the slip term is
+    /// below 1e-12 of k_c.
+    #[test]
+    fn principal_stiffness_is_the_jacobian_up_to_frame_turning() {
+        let mu = 0.2;
+        let f = Friction::coulomb(mu);
+        let d = disk_at([0.004, 0.009], [0.5, 3.0]);
+        let node = [0.2f64.cos() * 0.192, 0.2f64.sin() * 0.192];
+        let (c, jac) = node_contact_jacobian(&d, node, [0.0, 0.0], 1e7, &f);
+        let (p, q) = node_contact_principal_stiffness(&d, node, [0.0, 0.0], 1e7, &f).unwrap();
+        let r = d.radius_m - c.penetration_m;
+        let bound = (1.0 + mu) * c.normal_n / r;
+        let worst = (0..4)
+            .map(|i| (jac.d_relative_position[i / 2][i % 2] - p[i / 2] * q[i % 2]).abs())
+            .fold(0.0f64, f64::max);
+        assert!(worst <= bound, "{worst} > {bound}");
+        // ... and the geometric terms are really there (the bound is not slack
+        // by orders of magnitude).
+        assert!(worst >= 0.3 * c.normal_n / r, "{worst}");
+        assert!(
+            node_contact_principal_stiffness(&d, [0.3, 0.0], [0.0, 0.0], 1e7, &f).is_none(),
+            "out of contact"
+        );
     }
 }

@@ -179,6 +179,20 @@ impl Propagator {
             .sum()
     }
 
+    /// The step coefficients of a system with exactly one propagated mode
+    /// and one input (a single damped oscillator): `None` otherwise.
+    pub fn single_mode(&self) -> Option<SingleMode> {
+        if self.len() != 1 || self.inputs != 1 {
+            return None;
+        }
+        Some(SingleMode {
+            e: self.modes[0].e,
+            start_gain: self.start_gain[0],
+            end_gain: self.end_gain[0],
+            outputs: self.output.clone(),
+        })
+    }
+
     /// Advance the state by one step with inputs `u0` at the start and `u1`
     /// at the end (first-order hold). Inputs that are zero in both can be
     /// skipped by listing only the active input columns in `active`.
@@ -274,6 +288,21 @@ impl Propagator {
                 .collect(),
         )
     }
+}
+
+/// The exact step of one oscillator mode η with one input u (see
+/// [`Propagator::single_mode`]): η₁ = e η₀ + start_gain u₀ + end_gain u₁,
+/// and output i is Re(outputs[i] η).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SingleMode {
+    /// e^{λh}.
+    pub e: c64,
+    /// FOH gain of the start-of-step input, w₀ b̃.
+    pub start_gain: c64,
+    /// FOH gain of the end-of-step input, w₁ b̃.
+    pub end_gain: c64,
+    /// Output weights c̃ (pair weight included), one per output row.
+    pub outputs: Vec<c64>,
 }
 
 /// Precomputed exact step terms of a sinusoidal input (see

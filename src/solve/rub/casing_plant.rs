@@ -12,23 +12,36 @@
 //! and exact in dynamics below the cut-off. The residual part responds
 //! instantaneously, so its velocity is not included in the slip velocity
 //! (above the cut-off the casing moves far slower than the disk rim).
+//!
+//! Each kept mode is a damped oscillator driven by its modal force
+//! F_k = φ_kᵀ f (the ring forces projected on the real mode shape), stepped
+//! exactly by its own one-mode [`Propagator`]; the ring displacement and
+//! velocity are then the real sums Σ_k φ_k Re(c_k η_k). That is the modal
+//! system's own structure (real modes, proportional damping), and it costs
+//! a quarter of the flops of a general complex input and output map.
 
 use super::RubError;
 use crate::model::casing::ReducedCasing;
 use crate::model::casing::linalg::sym_generalized_eigen;
-use crate::solve::propagator::{ModalState, Propagator};
-use faer::Mat;
+use crate::solve::propagator::{ModalState, Propagator, PropagatorError, SingleMode};
+use faer::{Mat, c64};
 
 /// The casing plant.
 #[derive(Debug, Clone)]
 pub struct CasingPlant {
-    propagator: Propagator,
+    /// Step coefficients of each kept mode (input: modal force; outputs:
+    /// modal displacement and velocity).
+    modes: Vec<SingleMode>,
+    /// Kept mode shapes at the ring, 2N × K, row-major (a ring DOF's
+    /// modal weights are contiguous).
+    shapes: Vec<f64>,
     /// Residual flexibility of the truncated modes at the ring, 2N × 2N, m/N.
     residual: Mat<f64>,
-    /// ∂u_end/∂f_end: modal end sensitivity plus the residual flexibility.
-    end_displacement: Mat<f64>,
-    /// ∂v_end/∂f_end (modal part only).
-    end_velocity: Mat<f64>,
+    /// ∂u_end/∂f_end: modal end sensitivity plus the residual flexibility,
+    /// 2N × 2N, row-major (a node's two rows are contiguous for gathers).
+    end_displacement: Vec<f64>,
+    /// ∂v_end/∂f_end (modal part only), likewise.
+    end_velocity: Vec<f64>,
     /// Undeformed contact positions of the ring nodes, m (casing centre offset included).
     pub nominal_m: Vec<[f64; 2]>,
     /// Number of ring nodes.
@@ -37,6 +50,33 @@ pub struct CasingPlant {
     pub kept_modes: usize,
     /// Natural frequencies of the kept modes, Hz.
     pub kept_freqs_hz: Vec<f64>,
+}
+
+/// The kept modes' displacements and velocities at one instant (computed
+/// once per state; the ring DOFs are real combinations of them).
+#[derive(Debug, Clone, Default)]
+pub struct ModalOutputs {
+    displacement: Vec<f64>,
+    velocity: Vec<f64>,
+}
+
+/// One damped mode ẍ + (α + βω²) ẋ + ω² x = F as a first-order system in
+/// [ω x, ẋ] (the scaling keeps both states of one size), stepped exactly.
+fn oscillator(omega: f64, damping_per_s: f64, dt_s: f64) -> Result<SingleMode, RubError> {
+    let a = Mat::from_fn(2, 2, |i, j| [[0.0, omega], [-omega, -damping_per_s]][i][j]);
+    let b = Mat::from_fn(2, 1, |i, _| [0.0, 1.0][i]);
+    let c = Mat::from_fn(2, 2, |i, j| [[1.0 / omega, 0.0], [0.0, 1.0]][i][j]);
+    let p = Propagator::new(&a, &b, &c, dt_s)?;
+    p.single_mode().ok_or_else(|| {
+        RubError::Propagator(PropagatorError::Diagonalisation(format!(
+            "casing mode at {:.1} Hz is overdamped, not one oscillator mode",
+            omega / (2.0 * std::f64::consts::PI)
+        )))
+    })
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
 impl CasingPlant {
@@ -56,24 +96,17 @@ impl CasingPlant {
         let nb = casing.n_ring_dofs;
         let nk = kept.len();
         let (alpha, beta) = (casing.rayleigh_alpha_per_s, casing.rayleigh_beta_s);
-        // First-order modal system, state [ω η; η̇] per mode.
-        let mut a = Mat::<f64>::zeros(2 * nk, 2 * nk);
-        let mut b = Mat::<f64>::zeros(2 * nk, nb);
-        let mut c = Mat::<f64>::zeros(2 * nb, 2 * nk);
+        let mut modes = Vec::with_capacity(nk);
         let mut freqs = Vec::with_capacity(nk);
-        for (j, &k) in kept.iter().enumerate() {
+        for &k in &kept {
             let w = lambda[k].sqrt();
             freqs.push(w / (2.0 * std::f64::consts::PI));
-            a[(2 * j, 2 * j + 1)] = w;
-            a[(2 * j + 1, 2 * j)] = -w;
-            a[(2 * j + 1, 2 * j + 1)] = -(alpha + beta * w * w);
-            for r in 0..nb {
-                b[(2 * j + 1, r)] = phi[(r, k)];
-                c[(r, 2 * j)] = phi[(r, k)] / w;
-                c[(nb + r, 2 * j + 1)] = phi[(r, k)];
-            }
+            modes.push(oscillator(w, alpha + beta * w * w, dt_s)?);
         }
-        let propagator = Propagator::new(&a, &b, &c, dt_s)?;
+        let shapes: Vec<f64> = (0..nb)
+            .flat_map(|r| kept.iter().map(move |&k| (r, k)))
+            .map(|(r, k)| phi[(r, k)])
+            .collect();
         let compliance = casing.ring_compliance()?;
         let residual = Mat::from_fn(nb, nb, |r, s| {
             compliance[(r, s)]
@@ -82,10 +115,24 @@ impl CasingPlant {
                     .map(|&k| phi[(r, k)] * phi[(s, k)] / lambda[k])
                     .sum::<f64>()
         });
-        let end_displacement = Mat::from_fn(nb, nb, |r, s| {
-            propagator.end_sensitivity(r, s) + residual[(r, s)]
-        });
-        let end_velocity = Mat::from_fn(nb, nb, |r, s| propagator.end_sensitivity(nb + r, s));
+        // ∂(output o of mode k at the end)/∂(modal force at the end).
+        let end_gain = |o: usize| -> Vec<f64> {
+            modes
+                .iter()
+                .map(|m| (m.outputs[o] * m.end_gain).re)
+                .collect()
+        };
+        let (gain_u, gain_v) = (end_gain(0), end_gain(1));
+        let modal_sensitivity = |g: &[f64], r: usize, s: usize| -> f64 {
+            let (a, b) = (&shapes[r * nk..(r + 1) * nk], &shapes[s * nk..(s + 1) * nk]);
+            (0..nk).map(|k| a[k] * g[k] * b[k]).sum()
+        };
+        let row_major = |f: &dyn Fn(usize, usize) -> f64| -> Vec<f64> {
+            (0..nb * nb).map(|i| f(i / nb, i % nb)).collect()
+        };
+        let end_displacement =
+            row_major(&|r, s| modal_sensitivity(&gain_u, r, s) + residual[(r, s)]);
+        let end_velocity = row_major(&|r, s| modal_sensitivity(&gain_v, r, s));
         let nodes = nb / 2;
         let nominal_m = (0..nodes)
             .map(|i| {
@@ -94,7 +141,8 @@ impl CasingPlant {
             })
             .collect();
         Ok(CasingPlant {
-            propagator,
+            modes,
+            shapes,
             residual,
             end_displacement,
             end_velocity,
@@ -107,34 +155,75 @@ impl CasingPlant {
 
     /// The casing at rest.
     pub fn rest(&self) -> ModalState {
-        self.propagator.zero_state()
+        ModalState(vec![c64::new(0.0, 0.0); self.kept_modes])
     }
 
-    /// Advance the modal states over a step with ring forces `f0` (force on
-    /// the ring, 2N vector; only `active` columns non-zero) at the start.
-    pub fn predict(&self, state: &mut ModalState, active: &[usize], f0: &[f64]) {
-        self.propagator.step_start(state, active, f0);
+    /// Modal forces of the contacts, F_k = −Σ_j φ_k(j)·f_j: `contacts` are
+    /// (ring node, force of the node on the disk); the ring feels the
+    /// opposite.
+    fn modal_forces(&self, contacts: &[(usize, [f64; 2])]) -> Vec<f64> {
+        let nk = self.kept_modes;
+        let mut f = vec![0.0; nk];
+        for &(j, force) in contacts {
+            for (a, fa) in force.iter().enumerate() {
+                let row = &self.shapes[(2 * j + a) * nk..(2 * j + a + 1) * nk];
+                for (fk, phi) in f.iter_mut().zip(row) {
+                    *fk -= phi * fa;
+                }
+            }
+        }
+        f
     }
 
-    /// Add the end-of-step ring forces' contribution to the modal states.
-    pub fn add_end_forces(&self, state: &mut ModalState, active: &[usize], f1: &[f64]) {
-        self.propagator.add_end_input(state, active, f1);
+    /// Advance the modal states over a step with the contact forces
+    /// `contacts` (ring node, force of the node on the disk) at its start.
+    pub fn predict(&self, state: &mut ModalState, contacts: &[(usize, [f64; 2])]) {
+        let f = self.modal_forces(contacts);
+        for ((eta, m), fk) in state.0.iter_mut().zip(&self.modes).zip(&f) {
+            *eta = m.e * *eta + m.start_gain * fk;
+        }
+    }
+
+    /// Add the end-of-step contact forces' contribution to the modal states.
+    pub fn add_end_forces(&self, state: &mut ModalState, contacts: &[(usize, [f64; 2])]) {
+        let f = self.modal_forces(contacts);
+        for ((eta, m), fk) in state.0.iter_mut().zip(&self.modes).zip(&f) {
+            *eta += m.end_gain * fk;
+        }
+    }
+
+    /// The modal displacements and velocities of `state`.
+    pub fn outputs(&self, state: &ModalState) -> ModalOutputs {
+        let re = |o: usize| -> Vec<f64> {
+            self.modes
+                .iter()
+                .zip(&state.0)
+                .map(|(m, eta)| (m.outputs[o] * eta).re)
+                .collect()
+        };
+        ModalOutputs {
+            displacement: re(0),
+            velocity: re(1),
+        }
     }
 
     /// Modal (dynamic) displacement of node i, m.
-    pub fn modal_displacement(&self, state: &ModalState, i: usize) -> [f64; 2] {
+    pub fn modal_displacement(&self, out: &ModalOutputs, i: usize) -> [f64; 2] {
+        let nk = self.kept_modes;
+        let row = |r: usize| &self.shapes[r * nk..(r + 1) * nk];
         [
-            self.propagator.output(state, 2 * i),
-            self.propagator.output(state, 2 * i + 1),
+            dot(row(2 * i), &out.displacement),
+            dot(row(2 * i + 1), &out.displacement),
         ]
     }
 
     /// Velocity of node i, m/s.
-    pub fn velocity(&self, state: &ModalState, i: usize) -> [f64; 2] {
-        let nb = 2 * self.nodes;
+    pub fn velocity(&self, out: &ModalOutputs, i: usize) -> [f64; 2] {
+        let nk = self.kept_modes;
+        let row = |r: usize| &self.shapes[r * nk..(r + 1) * nk];
         [
-            self.propagator.output(state, nb + 2 * i),
-            self.propagator.output(state, nb + 2 * i + 1),
+            dot(row(2 * i), &out.velocity),
+            dot(row(2 * i + 1), &out.velocity),
         ]
     }
 
@@ -153,11 +242,35 @@ impl CasingPlant {
 
     /// ∂u_i,end/∂f_j,end (2×2 block, row a of node i, column b of node j).
     pub fn end_displacement_sensitivity(&self, i: usize, a: usize, j: usize, b: usize) -> f64 {
-        self.end_displacement[(2 * i + a, 2 * j + b)]
+        self.end_displacement[(2 * i + a) * 2 * self.nodes + 2 * j + b]
     }
 
     /// ∂v_i,end/∂f_j,end.
     pub fn end_velocity_sensitivity(&self, i: usize, a: usize, j: usize, b: usize) -> f64 {
-        self.end_velocity[(2 * i + a, 2 * j + b)]
+        self.end_velocity[(2 * i + a) * 2 * self.nodes + 2 * j + b]
+    }
+
+    /// The end-of-step sensitivities between the nodes `active` (rows and
+    /// columns in that order, two per node), appended row-major to
+    /// `displacement` and `velocity`.
+    pub fn gather_end_sensitivities(
+        &self,
+        active: &[usize],
+        displacement: &mut Vec<f64>,
+        velocity: &mut Vec<f64>,
+    ) {
+        let nb = 2 * self.nodes;
+        for &i in active {
+            for row in [2 * i, 2 * i + 1] {
+                let (u, v) = (
+                    &self.end_displacement[row * nb..(row + 1) * nb],
+                    &self.end_velocity[row * nb..(row + 1) * nb],
+                );
+                for &j in active {
+                    displacement.extend_from_slice(&u[2 * j..2 * j + 2]);
+                    velocity.extend_from_slice(&v[2 * j..2 * j + 2]);
+                }
+            }
+        }
     }
 }

@@ -4,11 +4,14 @@
 //! responding to the forces within the step).
 
 use super::casing_plant::CasingPlant;
-use super::newton::{self, ChordJacobian};
+use super::low_rank_jacobian::LowRankJacobian;
+use super::newton::{self, ChordJacobian, DenseLu};
 use super::recorder::Recorder;
 use super::rotor_plant::{DiskState, RotorPlant};
 use super::{FlexibleCasing, RubError, RubRun, RubScenario, Sample};
-use crate::contact::{DiskKinematics, node_contact_force, node_contact_jacobian};
+use crate::contact::{
+    DiskKinematics, node_contact_force, node_contact_jacobian, node_contact_principal_stiffness,
+};
 use crate::solve::propagator::ModalState;
 use nalgebra::DMatrix;
 
@@ -78,16 +81,8 @@ impl Step<'_> {
         let dofs = 2 * active.len();
         let mut displacement = Vec::with_capacity(dofs * dofs);
         let mut velocity = Vec::with_capacity(dofs * dofs);
-        for &i in active {
-            for a in 0..2 {
-                for &j in active {
-                    for b in 0..2 {
-                        displacement.push(self.casing.end_displacement_sensitivity(i, a, j, b));
-                        velocity.push(self.casing.end_velocity_sensitivity(i, a, j, b));
-                    }
-                }
-            }
-        }
+        self.casing
+            .gather_end_sensitivities(active, &mut displacement, &mut velocity);
         Coupling {
             dofs,
             displacement,
@@ -140,8 +135,8 @@ impl Step<'_> {
         preds: &[NodePrediction],
         k: &Coupling,
         x: &[f64],
-        jac: &mut DMatrix<f64>,
-    ) {
+    ) -> DenseLu {
+        let mut jac = DMatrix::<f64>::zeros(k.dofs, k.dofs);
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
         let s = &self.rotor.end_sensitivity;
@@ -169,6 +164,28 @@ impl Step<'_> {
                 }
             }
         }
+        DenseLu::new(jac)
+    }
+
+    /// The approximate Jacobian of [`Self::residual`] at `x`: the contact
+    /// laws' principal dyads with the casing and disk coupling (see
+    /// [`LowRankJacobian`]).
+    fn low_rank_jacobian(
+        &self,
+        pred: &DiskState,
+        preds: &[NodePrediction],
+        k: &Coupling,
+        x: &[f64],
+    ) -> LowRankJacobian {
+        let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
+        let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
+        let dyads: Vec<_> = self
+            .node_ends(preds, k, x)
+            .iter()
+            .map(|&(pos, v)| node_contact_principal_stiffness(&disk, pos, v, kc, friction))
+            .collect();
+        let s = &self.rotor.end_sensitivity;
+        LowRankJacobian::new(&dyads, &k.displacement, [s[0], s[1]])
     }
 }
 
@@ -216,7 +233,6 @@ pub(super) fn run(
     let mut state_r = initial;
     let mut state_c = casing.rest();
     let mut contacts: Vec<(usize, [f64; 2])> = Vec::new(); // force on the disk from node j
-    let mut ring_force = vec![0.0; 2 * casing.nodes];
     let force_scale = (rotor.unbalance_force_n
         + stator.contact_stiffness_n_per_m * scenario.breach_penetration_m)
         .max(1.0);
@@ -227,15 +243,13 @@ pub(super) fn run(
     };
     let mut rec = Recorder::new(scenario, &initial);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
-    let mut jacobian = ChordJacobian::default();
+    let mut jacobians = Jacobians::default();
     let mut before: Contacts = Vec::new(); // the contacts of the step before
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
         rotor.predict(&mut state_r, total_on_disk(&contacts));
-        let cols = fill_ring_forces(&mut ring_force, &contacts);
-        casing.predict(&mut state_c, &cols, &ring_force);
-        clear(&mut ring_force, &cols);
+        casing.predict(&mut state_c, &contacts);
         let phasor = rotor.phasor(t1);
         let pred = rotor.disk_at(&state_r, phasor);
         let (solved, report) = solve_contacts(
@@ -245,19 +259,18 @@ pub(super) fn run(
             &contacts,
             &before,
             force_scale,
-            &mut jacobian,
+            &mut jacobians,
         );
         before = std::mem::take(&mut contacts);
         rec.stats.max_newton_iterations =
             rec.stats.max_newton_iterations.max(report.max_iterations);
         rec.stats.newton_iterations += report.iterations;
         rec.stats.jacobian_factorisations += report.factorisations;
+        rec.stats.exact_jacobian_fallbacks += report.exact_fallbacks;
         rec.stats.unconverged_steps += usize::from(!report.converged);
         contacts = solved;
         rotor.add_end_force(&mut state_r, total_on_disk(&contacts));
-        let cols = fill_ring_forces(&mut ring_force, &contacts);
-        casing.add_end_forces(&mut state_c, &cols, &ring_force);
-        clear(&mut ring_force, &cols);
+        casing.add_end_forces(&mut state_c, &contacts);
         // The end state: the prediction plus the end force's exact effect.
         let y = step.disk_with(&pred, total_on_disk(&contacts));
         let sample = Sample {
@@ -275,24 +288,6 @@ fn total_on_disk(contacts: &[(usize, [f64; 2])]) -> [f64; 2] {
     contacts
         .iter()
         .fold([0.0; 2], |a, (_, f)| [a[0] + f[0], a[1] + f[1]])
-}
-
-/// Write the ring forces (−disk force) of the contacts into `buf`; returns
-/// the touched columns.
-fn fill_ring_forces(buf: &mut [f64], contacts: &[(usize, [f64; 2])]) -> Vec<usize> {
-    let mut cols = Vec::with_capacity(2 * contacts.len());
-    for &(j, f) in contacts {
-        buf[2 * j] = -f[0];
-        buf[2 * j + 1] = -f[1];
-        cols.extend([2 * j, 2 * j + 1]);
-    }
-    cols
-}
-
-fn clear(buf: &mut [f64], cols: &[usize]) {
-    for &c in cols {
-        buf[c] = 0.0;
-    }
 }
 
 fn squared_distance(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -314,7 +309,38 @@ struct SolveReport {
     iterations: usize,
     max_iterations: usize,
     factorisations: usize,
+    /// Active-set solves the low-rank Jacobian did not converge and the
+    /// exact one was used.
+    exact_fallbacks: usize,
     converged: bool,
+}
+
+/// What the contact solve keeps between steps: the exact Jacobian's chord
+/// factorisation (the low-rank approximation falls back to it) and the
+/// casing coupling of the last active set (the set is unchanged from one
+/// step to the next about half the time).
+#[derive(Default)]
+struct Jacobians {
+    exact: ChordJacobian<DenseLu>,
+    couplings: CouplingCache,
+}
+
+/// The coupling of the last active set.
+#[derive(Default)]
+struct CouplingCache {
+    coupling_key: Vec<usize>,
+    coupling: Option<Coupling>,
+}
+
+impl CouplingCache {
+    /// The coupling of `active`, gathered only when the set changed.
+    fn coupling(&mut self, step: &Step, active: &[usize]) -> &Coupling {
+        if self.coupling.is_none() || self.coupling_key != active {
+            self.coupling_key = active.to_vec();
+            self.coupling = Some(step.coupling(active));
+        }
+        self.coupling.as_ref().expect("just set")
+    }
 }
 
 /// Newton's starting force of a node in contact over the last two steps:
@@ -338,7 +364,7 @@ fn solve_contacts(
     previous: &[(usize, [f64; 2])],
     before: &[(usize, [f64; 2])],
     force_scale: f64,
-    cache: &mut ChordJacobian,
+    cache: &mut Jacobians,
 ) -> (Contacts, SolveReport) {
     let mut nodes = candidates(step, pred);
     for &(j, _) in previous {
@@ -346,12 +372,13 @@ fn solve_contacts(
             nodes.push(j);
         }
     }
+    let out = step.casing.outputs(state_c);
     let preds: Vec<NodePrediction> = nodes
         .iter()
         .map(|&i| NodePrediction {
             node: i,
-            displacement_m: step.casing.modal_displacement(state_c, i),
-            velocity_m_per_s: step.casing.velocity(state_c, i),
+            displacement_m: step.casing.modal_displacement(&out, i),
+            velocity_m_per_s: step.casing.velocity(&out, i),
         })
         .collect();
     let mut active: Vec<usize> = previous.iter().map(|c| c.0).collect();
@@ -374,15 +401,41 @@ fn solve_contacts(
                         .expect("active node is a candidate")
                 })
                 .collect();
-            let coupling = step.coupling(&active);
-            let r = newton::solve_chord(
+            let coupling = cache.couplings.coupling(step, &active);
+            let residual =
+                |xv: &[f64], rv: &mut [f64]| step.residual(pred, &aligned, coupling, xv, rv);
+            let start = x.clone();
+            // A fresh low-rank factorisation per solve: one kept from an
+            // earlier step has turned with the contact normals (see
+            // LowRankJacobian::REUSE_RATE).
+            let mut low_rank = ChordJacobian::default();
+            let mut r = newton::solve_chord(
                 &mut x,
                 force_scale,
                 &active,
-                cache,
-                |xv, rv| step.residual(pred, &aligned, &coupling, xv, rv),
-                |xv, jv| step.jacobian(pred, &aligned, &coupling, xv, jv),
+                &mut low_rank,
+                residual,
+                |xv| step.low_rank_jacobian(pred, &aligned, coupling, xv),
             );
+            if !r.converged {
+                // The approximation does not contract here (near sticking):
+                // the exact Jacobian from the same start.
+                x = start;
+                let exact = newton::solve_chord(
+                    &mut x,
+                    force_scale,
+                    &active,
+                    &mut cache.exact,
+                    residual,
+                    |xv| step.jacobian(pred, &aligned, coupling, xv),
+                );
+                r = newton::ChordReport {
+                    iterations: r.iterations + exact.iterations,
+                    factorisations: r.factorisations + exact.factorisations,
+                    converged: exact.converged,
+                };
+                report.exact_fallbacks += 1;
+            }
             report.iterations += r.iterations;
             report.factorisations += r.factorisations;
             report.max_iterations = report.max_iterations.max(r.iterations);
@@ -439,7 +492,8 @@ fn record(
 ) -> Sample {
     let ring: Vec<(usize, [f64; 2])> = contacts.iter().map(|&(j, f)| (j, [-f[0], -f[1]])).collect();
     let probe = step.stator.probe_node;
-    let um = step.casing.modal_displacement(state_c, probe);
+    let out = step.casing.outputs(state_c);
+    let um = step.casing.modal_displacement(&out, probe);
     let ur = step.casing.residual_displacement(probe, &ring);
     // Penetration of every node: with its displacement where it is a
     // candidate, at its undeformed position elsewhere (those are farther
@@ -457,7 +511,7 @@ fn record(
     let mut penetration = step.disk_radius_m - nearest_far_m2.sqrt();
     let mut normal = 0.0;
     for &i in &near {
-        let um = step.casing.modal_displacement(state_c, i);
+        let um = step.casing.modal_displacement(&out, i);
         let ur = step.casing.residual_displacement(i, &ring);
         let d = gap_of(i, [um[0] + ur[0], um[1] + ur[1]]);
         penetration = penetration.max(d);

@@ -17,6 +17,7 @@ mod error;
 mod flexible_step;
 mod ground_truth;
 mod history;
+mod low_rank_jacobian;
 mod newton;
 pub mod periodicity;
 mod recorder;
@@ -177,6 +178,9 @@ pub struct RunStats {
     pub newton_iterations: usize,
     /// Contact Jacobian factorisations over the run (flexible casing).
     pub jacobian_factorisations: usize,
+    /// Active-set solves in which the low-rank Jacobian did not contract and
+    /// the exact Jacobian was used (flexible casing).
+    pub exact_jacobian_fallbacks: usize,
     /// Simulated time, s.
     pub simulated_s: f64,
 }

@@ -67,12 +67,49 @@ pub fn solve2(
     }
 }
 
-/// A residual evaluation counts as contracting when it is below this
+/// The reuse rate of the exact dense Jacobian ([`Factorisation::REUSE_RATE`]):
+/// a residual evaluation counts as contracting when it is below this
 /// fraction of the previous one; otherwise the next iteration refactorises.
 /// Chord iterations (a reused factorisation) converge linearly at the rate
 /// ‖I − J_old⁻¹ J‖; requiring ≤ 0.25 keeps the error below a third of the
 /// last update, so the update-size stopping test stays meaningful.
 pub const CHORD_RATE: f64 = 0.25;
+
+/// A factorised (exact or approximate) Jacobian J of a residual R: solves
+/// J z = r.
+pub trait Factorisation {
+    /// True when the factorisation is of the exact Jacobian. An approximate
+    /// one that fails to contract by [`CHORD_RATE`] even when freshly
+    /// computed is given up (the caller then falls back to an exact one).
+    const EXACT: bool;
+    /// A reused factorisation is kept while each iteration reduces the
+    /// residual below this fraction of the previous one; otherwise the next
+    /// iteration refactorises. The cheaper the factorisation, the smaller.
+    const REUSE_RATE: f64;
+    /// Overwrite `r` with J⁻¹ r; false when J is singular.
+    fn solve_in_place(&self, r: &mut [f64]) -> bool;
+}
+
+/// The dense LU factorisation of the exact Jacobian (nalgebra; the systems
+/// are small: two unknowns per casing node in contact).
+#[derive(Debug, Clone)]
+pub struct DenseLu(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>);
+
+impl DenseLu {
+    /// Factorise `jacobian`.
+    pub fn new(jacobian: nalgebra::DMatrix<f64>) -> Self {
+        DenseLu(jacobian.lu())
+    }
+}
+
+impl Factorisation for DenseLu {
+    const EXACT: bool = true;
+    const REUSE_RATE: f64 = CHORD_RATE;
+    fn solve_in_place(&self, r: &mut [f64]) -> bool {
+        let mut v = nalgebra::DVectorViewMut::from_slice(r, r.len());
+        self.0.solve_mut(&mut v)
+    }
+}
 
 /// A factorised Jacobian kept between Newton solves, keyed by the set of
 /// unknowns it belongs to (the active contact nodes, in order).
@@ -85,15 +122,24 @@ pub const CHORD_RATE: f64 = 0.25;
 /// at the current iterate when it does not, which falls back to plain
 /// Newton. The converged solution satisfies the same residual tolerance
 /// either way; only the cost differs.
-#[derive(Debug, Default, Clone)]
-pub struct ChordJacobian {
+#[derive(Debug, Clone)]
+pub struct ChordJacobian<F> {
     key: Vec<usize>,
-    lu: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    factor: Option<F>,
 }
 
-impl ChordJacobian {
+impl<F> Default for ChordJacobian<F> {
+    fn default() -> Self {
+        ChordJacobian {
+            key: Vec::new(),
+            factor: None,
+        }
+    }
+}
+
+impl<F> ChordJacobian<F> {
     fn matches(&self, key: &[usize]) -> bool {
-        self.lu.is_some() && self.key == key
+        self.factor.is_some() && self.key == key
     }
 }
 
@@ -113,24 +159,24 @@ fn max_abs(v: &[f64]) -> f64 {
 }
 
 /// Solve R(x) = 0 in place, reusing `cache`'s factorisation while it
-/// contracts: `residual(x, r)` writes R(x), `jacobian(x, j)` writes ∂R/∂x
-/// (every entry). `key` names the unknowns (a cached factorisation of other
-/// unknowns is never used). The tolerance is 1e-10·`scale` on the residual
-/// or on the update. The systems are small (two unknowns per casing node in
-/// contact), so nalgebra's dense LU is used.
-pub fn solve_chord(
+/// contracts: `residual(x, r)` writes R(x), `factorise(x)` factorises the
+/// Jacobian ∂R/∂x at x (or an approximation of it, see
+/// [`Factorisation::EXACT`]). `key` names the unknowns (a cached
+/// factorisation of other unknowns is never used). The tolerance is
+/// 1e-10·`scale` on the residual or on the update.
+pub fn solve_chord<F: Factorisation>(
     x: &mut [f64],
     scale: f64,
     key: &[usize],
-    cache: &mut ChordJacobian,
+    cache: &mut ChordJacobian<F>,
     mut residual: impl FnMut(&[f64], &mut [f64]),
-    mut jacobian: impl FnMut(&[f64], &mut nalgebra::DMatrix<f64>),
+    mut factorise: impl FnMut(&[f64]) -> F,
 ) -> ChordReport {
     let n = x.len();
     let tol = 1e-10 * scale;
     if !cache.matches(key) {
         cache.key = key.to_vec();
-        cache.lu = None;
+        cache.factor = None;
     }
     let mut report = ChordReport {
         iterations: 0,
@@ -138,6 +184,7 @@ pub fn solve_chord(
         converged: false,
     };
     let mut r = vec![0.0; n];
+    let mut dx = vec![0.0; n];
     residual(x, &mut r);
     let mut r_norm = max_abs(&r);
     while report.iterations < MAX_ITERATIONS {
@@ -145,39 +192,41 @@ pub fn solve_chord(
             report.converged = true;
             return report;
         }
-        let (lu, fresh) = match cache.lu.take() {
-            Some(lu) => (lu, false),
+        let (factor, fresh) = match cache.factor.take() {
+            Some(f) => (f, false),
             None => {
-                let mut jac = nalgebra::DMatrix::<f64>::zeros(n, n);
-                jacobian(x, &mut jac);
                 report.factorisations += 1;
-                (jac.lu(), true)
+                (factorise(x), true)
             }
         };
         report.iterations += 1;
-        let mut dx = nalgebra::DVector::from_iterator(n, r.iter().map(|v| -v));
-        if !lu.solve_mut(&mut dx) {
+        dx.copy_from_slice(&r);
+        if !factor.solve_in_place(&mut dx) {
             if fresh {
                 return report;
             }
             continue; // a stale singular factorisation: refactorise here
         }
         let mut biggest = 0.0f64;
-        for i in 0..n {
-            if dx[i].is_finite() {
-                x[i] += dx[i];
-                biggest = biggest.max(dx[i].abs());
+        for (xi, d) in x.iter_mut().zip(&dx) {
+            if d.is_finite() {
+                *xi -= d;
+                biggest = biggest.max(d.abs());
             }
         }
         residual(x, &mut r);
         let previous = r_norm;
         r_norm = max_abs(&r);
-        if r_norm <= CHORD_RATE * previous {
-            cache.lu = Some(lu);
+        let contracted = r_norm <= F::REUSE_RATE * previous;
+        if contracted {
+            cache.factor = Some(factor);
         }
         if biggest <= tol || r_norm <= tol {
             report.converged = true;
             return report;
+        }
+        if fresh && r_norm > CHORD_RATE * previous && !F::EXACT {
+            return report; // the approximation is not good enough here
         }
     }
     report
@@ -201,11 +250,12 @@ mod tests {
         r[1] = v[1] - v[0].powi(3);
     }
 
-    fn jacobian(v: &[f64], j: &mut nalgebra::DMatrix<f64>) {
-        j[(0, 0)] = 2.0 * v[0];
-        j[(0, 1)] = 0.0;
-        j[(1, 0)] = -3.0 * v[0] * v[0];
-        j[(1, 1)] = 1.0;
+    fn jacobian(v: &[f64]) -> DenseLu {
+        DenseLu::new(nalgebra::DMatrix::from_row_slice(
+            2,
+            2,
+            &[2.0 * v[0], 0.0, -3.0 * v[0] * v[0], 1.0],
+        ))
     }
 
     /// x² = 2, y = x³ with its analytic Jacobian: converges to (√2, 2√2).

@@ -1,0 +1,163 @@
+//! An approximate Jacobian of the multi-node contact residual, factorised in
+//! n × n for n nodes in contact instead of 2n × 2n.
+//!
+//! The unknowns are the forces of the active nodes on the disk, x[2l..2l+2]
+//! for node l, and the residual is R = x − F(x) (see `flexible_step`). The
+//! relative position of node l and the disk at the end of the step is
+//! Δp_l = const − (C x)_l, where the coupling C (2n × 2n) is the casing's
+//! end-of-step compliance between the active nodes plus the disk's end
+//! sensitivity (the same 2 × 2 block in every column pair, since the disk
+//! feels the sum of the forces). The exact Jacobian is
+//! J = I + Jp·C − Jv·C_v with the node law's 2 × 2 stiffnesses Jp_l and
+//! velocity terms Jv_l (block diagonal).
+//!
+//! Of Jp_l only its principal dyad p_l q_lᵀ is kept
+//! ([`crate::contact::multi_node::node_contact_principal_stiffness`]; the
+//! rest is a fraction d/r ≈ 1e-3 of it) and Jv is dropped (it is of order
+//! μ N ε²/v_rel³ while the rim slides). With P and Q the 2n × n block
+//! diagonals of the p_l and q_l, the approximation is J̃ = I + P Qᵀ C, and
+//! the Woodbury identity (Golub & Van Loan, *Matrix Computations*, 4th ed.,
+//! 2013, section 2.1.4) gives
+//!
+//! J̃⁻¹ = I − P (I_n + Qᵀ C P)⁻¹ Qᵀ C,
+//!
+//! one n × n LU instead of a 2n × 2n one (8× fewer flops) and solves at
+//! n·2n + n² instead of 2·(2n)². As a chord Jacobian it contracts the Newton
+//! error by about d/r per iteration; where it does not (near sticking, where
+//! the dropped slip term matters) the chord solver gives it up and the
+//! caller uses the exact Jacobian.
+
+use super::newton::Factorisation;
+use nalgebra::{DMatrix, DVector, Dyn, LU};
+
+/// J̃ = I + P Qᵀ C, factorised through the Woodbury identity.
+#[derive(Debug, Clone)]
+pub struct LowRankJacobian {
+    /// p_l per node ([0, 0] for a node out of contact at the factorisation).
+    p: Vec<[f64; 2]>,
+    /// W = Qᵀ C, n × 2n, row-major.
+    w: Vec<f64>,
+    /// LU of M = I_n + W P.
+    lu: LU<f64, Dyn, Dyn>,
+}
+
+impl LowRankJacobian {
+    /// Factorise from the nodes' dyads `dyads[l] = Some((p_l, q_l))` (`None`
+    /// out of contact) and the coupling `c` (2n × 2n, row-major), given as
+    /// the casing part `casing` plus the disk block `disk` that is added to
+    /// every 2 × 2 block: C[2l + a][2k + b] = casing[..] + disk[a][b].
+    pub fn new(
+        dyads: &[Option<([f64; 2], [f64; 2])>],
+        casing: &[f64],
+        disk: [[f64; 2]; 2],
+    ) -> Self {
+        let n = dyads.len();
+        let dofs = 2 * n;
+        debug_assert_eq!(casing.len(), dofs * dofs);
+        let mut w = vec![0.0; n * dofs];
+        let mut p = vec![[0.0; 2]; n];
+        for (l, dyad) in dyads.iter().enumerate() {
+            let Some((pl, q)) = *dyad else { continue };
+            p[l] = pl;
+            let row = &mut w[l * dofs..(l + 1) * dofs];
+            let (c0, c1) = (
+                &casing[2 * l * dofs..(2 * l + 1) * dofs],
+                &casing[(2 * l + 1) * dofs..(2 * l + 2) * dofs],
+            );
+            let disk_q = [
+                q[0] * disk[0][0] + q[1] * disk[1][0],
+                q[0] * disk[0][1] + q[1] * disk[1][1],
+            ];
+            for (col, v) in row.iter_mut().enumerate() {
+                *v = q[0] * c0[col] + q[1] * c1[col] + disk_q[col % 2];
+            }
+        }
+        let m = DMatrix::from_fn(n, n, |l, k| {
+            let wl = &w[l * dofs + 2 * k..l * dofs + 2 * k + 2];
+            f64::from(l == k) + wl[0] * p[k][0] + wl[1] * p[k][1]
+        });
+        LowRankJacobian { p, w, lu: m.lu() }
+    }
+}
+
+impl Factorisation for LowRankJacobian {
+    const EXACT: bool = false;
+    /// A fresh factorisation contracts by ~1e-4 per iteration; one kept
+    /// while the contact normals turn (ω_whirl·dt ≈ 0.04 rad per step at
+    /// 70 Hz) degrades to ~0.15, and refactorising (about the cost of three
+    /// iterations) is then cheaper than iterating on.
+    const REUSE_RATE: f64 = 0.01;
+
+    /// z = r − P y with y = M⁻¹ W r.
+    fn solve_in_place(&self, r: &mut [f64]) -> bool {
+        let n = self.p.len();
+        let dofs = 2 * n;
+        let mut y = DVector::from_fn(n, |l, _| {
+            self.w[l * dofs..(l + 1) * dofs]
+                .iter()
+                .zip(r.iter())
+                .map(|(a, b)| a * b)
+                .sum()
+        });
+        if !self.lu.solve_mut(&mut y) {
+            return false;
+        }
+        for (l, pl) in self.p.iter().enumerate() {
+            r[2 * l] -= pl[0] * y[l];
+            r[2 * l + 1] -= pl[1] * y[l];
+        }
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Woodbury solve equals a dense solve of I + P Qᵀ C on a random
+    /// well-conditioned example, including a node out of contact.
+    #[test]
+    fn woodbury_solve_equals_the_dense_solve() {
+        let n = 5;
+        let dofs = 2 * n;
+        // A deterministic pseudo-random fill (no RNG needed for a fixed case).
+        let mut seed = 0.123_f64;
+        let mut next = || {
+            seed = (seed * 997.0 + 0.311).fract();
+            seed - 0.5
+        };
+        let casing: Vec<f64> = (0..dofs * dofs).map(|_| 1e-7 * next()).collect();
+        let disk = [[2e-7, 1e-8], [-1e-8, 2e-7]];
+        let dyads: Vec<Option<([f64; 2], [f64; 2])>> = (0..n)
+            .map(|l| {
+                (l != 2).then(|| {
+                    let a = next() * 6.0;
+                    ([1e7 * a.cos(), 1e7 * a.sin()], [a.cos(), a.sin()])
+                })
+            })
+            .collect();
+        let jac = LowRankJacobian::new(&dyads, &casing, disk);
+        let dense = DMatrix::from_fn(dofs, dofs, |i, j| {
+            let Some((p, q)) = dyads[i / 2] else {
+                return f64::from(i == j);
+            };
+            let l = i / 2;
+            let qc: f64 = (0..2)
+                .map(|a| q[a] * (casing[(2 * l + a) * dofs + j] + disk[a][j % 2]))
+                .sum();
+            f64::from(i == j) + p[i % 2] * qc
+        });
+        let r: Vec<f64> = (0..dofs).map(|_| next()).collect();
+        let mut z = r.clone();
+        assert!(jac.solve_in_place(&mut z));
+        let expected = dense.lu().solve(&DVector::from_column_slice(&r)).unwrap();
+        for i in 0..dofs {
+            assert!(
+                (z[i] - expected[i]).abs() <= 1e-10 * expected.amax(),
+                "{i}: {} vs {}",
+                z[i],
+                expected[i]
+            );
+        }
+    }
+}
