@@ -3,6 +3,7 @@
 
 pub mod campbell;
 pub mod critical_speeds;
+pub mod dot;
 mod error;
 pub mod harmonic;
 pub mod modal;

@@ -23,6 +23,7 @@
 use super::RubError;
 use crate::model::casing::ReducedCasing;
 use crate::model::casing::linalg::sym_generalized_eigen;
+use crate::solve::dot::dot;
 use crate::solve::propagator::{ModalState, Propagator, PropagatorError, SingleMode};
 use faer::{Mat, c64};
 
@@ -35,8 +36,9 @@ pub struct CasingPlant {
     /// Kept mode shapes at the ring, 2N × K, row-major (a ring DOF's
     /// modal weights are contiguous).
     shapes: Vec<f64>,
-    /// Residual flexibility of the truncated modes at the ring, 2N × 2N, m/N.
-    residual: Mat<f64>,
+    /// Residual flexibility of the truncated modes at the ring, 2N × 2N, m/N,
+    /// row-major.
+    residual: Vec<f64>,
     /// ∂u_end/∂f_end: modal end sensitivity plus the residual flexibility,
     /// 2N × 2N, row-major (a node's two rows are contiguous for gathers).
     end_displacement: Vec<f64>,
@@ -75,10 +77,6 @@ fn oscillator(omega: f64, damping_per_s: f64, dt_s: f64) -> Result<SingleMode, R
     })
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(a, b)| a * b).sum()
-}
-
 impl CasingPlant {
     /// Build from the reduced casing, keeping modes up to `cutoff_hz`, with
     /// the casing centre at `centre_m` and step `dt_s`.
@@ -108,7 +106,10 @@ impl CasingPlant {
             .map(|(r, k)| phi[(r, k)])
             .collect();
         let compliance = casing.ring_compliance()?;
-        let residual = Mat::from_fn(nb, nb, |r, s| {
+        let row_major = |f: &dyn Fn(usize, usize) -> f64| -> Vec<f64> {
+            (0..nb * nb).map(|i| f(i / nb, i % nb)).collect()
+        };
+        let residual = row_major(&|r, s| {
             compliance[(r, s)]
                 - kept
                     .iter()
@@ -125,13 +126,11 @@ impl CasingPlant {
         let (gain_u, gain_v) = (end_gain(0), end_gain(1));
         let modal_sensitivity = |g: &[f64], r: usize, s: usize| -> f64 {
             let (a, b) = (&shapes[r * nk..(r + 1) * nk], &shapes[s * nk..(s + 1) * nk]);
-            (0..nk).map(|k| a[k] * g[k] * b[k]).sum()
-        };
-        let row_major = |f: &dyn Fn(usize, usize) -> f64| -> Vec<f64> {
-            (0..nb * nb).map(|i| f(i / nb, i % nb)).collect()
+            let ag: Vec<f64> = a.iter().zip(g).map(|(a, g)| a * g).collect();
+            dot(&ag, b)
         };
         let end_displacement =
-            row_major(&|r, s| modal_sensitivity(&gain_u, r, s) + residual[(r, s)]);
+            row_major(&|r, s| modal_sensitivity(&gain_u, r, s) + residual[r * nb + s]);
         let end_velocity = row_major(&|r, s| modal_sensitivity(&gain_v, r, s));
         let nodes = nb / 2;
         let nominal_m = (0..nodes)
@@ -230,11 +229,27 @@ impl CasingPlant {
     /// Residual (quasi-static) displacement of node i under ring forces
     /// `forces` = [(node, force on the ring)], m.
     pub fn residual_displacement(&self, i: usize, forces: &[(usize, [f64; 2])]) -> [f64; 2] {
+        let nb = 2 * self.nodes;
         let mut u = [0.0; 2];
-        for &(j, f) in forces {
-            for (a, ua) in u.iter_mut().enumerate() {
-                *ua += self.residual[(2 * i + a, 2 * j)] * f[0]
-                    + self.residual[(2 * i + a, 2 * j + 1)] * f[1];
+        for (a, ua) in u.iter_mut().enumerate() {
+            let row = &self.residual[(2 * i + a) * nb..(2 * i + a + 1) * nb];
+            for &(j, f) in forces {
+                *ua += row[2 * j] * f[0] + row[2 * j + 1] * f[1];
+            }
+        }
+        u
+    }
+
+    /// Σ_l ∂u_i,end/∂f_{active[l]},end · x_l: the end-of-step displacement of
+    /// node i under end-of-step ring forces x (x[2l..2l+2] on node
+    /// `active[l]`).
+    pub fn end_displacement_response(&self, i: usize, active: &[usize], x: &[f64]) -> [f64; 2] {
+        let nb = 2 * self.nodes;
+        let mut u = [0.0; 2];
+        for (a, ua) in u.iter_mut().enumerate() {
+            let row = &self.end_displacement[(2 * i + a) * nb..(2 * i + a + 1) * nb];
+            for (l, &j) in active.iter().enumerate() {
+                *ua += row[2 * j] * x[2 * l] + row[2 * j + 1] * x[2 * l + 1];
             }
         }
         u

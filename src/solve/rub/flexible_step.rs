@@ -12,8 +12,10 @@ use super::{FlexibleCasing, RubError, RubRun, RubScenario, Sample};
 use crate::contact::{
     DiskKinematics, node_contact_force, node_contact_jacobian, node_contact_principal_stiffness,
 };
+use crate::solve::dot::dot;
 use crate::solve::propagator::ModalState;
 use nalgebra::DMatrix;
+use std::cell::RefCell;
 
 /// The contacts of a step: (ring node, force of the node on the disk, N).
 type Contacts = Vec<(usize, [f64; 2])>;
@@ -56,23 +58,16 @@ impl Step<'_> {
         y
     }
 
-    /// End-of-step kinematics of node `p` when the active nodes carry the
+    /// End-of-step position of node `p` when the active nodes carry the
     /// disk forces `x` (node l's force on the disk is x[2l..2l+2]; the ring
     /// feels the opposite).
-    fn node_with(&self, p: &NodePrediction, active: &[usize], x: &[f64]) -> ([f64; 2], [f64; 2]) {
-        let mut u = p.displacement_m;
-        let mut v = p.velocity_m_per_s;
-        for (l, &j) in active.iter().enumerate() {
-            for a in 0..2 {
-                for b in 0..2 {
-                    u[a] -=
-                        self.casing.end_displacement_sensitivity(p.node, a, j, b) * x[2 * l + b];
-                    v[a] -= self.casing.end_velocity_sensitivity(p.node, a, j, b) * x[2 * l + b];
-                }
-            }
-        }
+    fn node_position_with(&self, p: &NodePrediction, active: &[usize], x: &[f64]) -> [f64; 2] {
+        let du = self.casing.end_displacement_response(p.node, active, x);
         let n0 = self.casing.nominal_m[p.node];
-        ([n0[0] + u[0], n0[1] + u[1]], v)
+        [
+            n0[0] + p.displacement_m[0] - du[0],
+            n0[1] + p.displacement_m[1] - du[1],
+        ]
     }
 
     /// The casing's end-of-step sensitivities between the active nodes
@@ -90,23 +85,44 @@ impl Step<'_> {
         }
     }
 
-    /// End-of-step position and velocity of every active node (`preds[l]`
-    /// belongs to `active[l]`) under the forces `x` of the active set: the
-    /// prediction minus the casing's response G·x to the ring forces.
-    fn node_ends(&self, preds: &[NodePrediction], k: &Coupling, x: &[f64]) -> Vec<NodeEnd> {
-        let mut ends = Vec::with_capacity(preds.len());
-        for (l, p) in preds.iter().enumerate() {
-            let mut u = p.displacement_m;
-            let mut v = p.velocity_m_per_s;
-            for a in 0..2 {
-                let row = (2 * l + a) * k.dofs;
-                u[a] -= dot(&k.displacement[row..row + k.dofs], x);
-                v[a] -= dot(&k.velocity[row..row + k.dofs], x);
+    /// End-of-step position and velocity of every node of the active set
+    /// under its forces `x`: the prediction minus the casing's response G·x
+    /// to the ring forces (the velocity as `velocities` says). The positions
+    /// of the last `x` are kept: the chord solver evaluates the residual and
+    /// the Jacobian at the same forces.
+    fn node_ends(&self, set: &ActiveSet, x: &[f64], velocities: Velocities) -> Vec<NodeEnd> {
+        let k = set.coupling;
+        let mut memo = set.positions.borrow_mut();
+        if memo.0 != x {
+            memo.0.clear();
+            memo.0.extend_from_slice(x);
+            memo.1.clear();
+            for (l, p) in set.preds.iter().enumerate() {
+                let mut u = p.displacement_m;
+                for (a, ua) in u.iter_mut().enumerate() {
+                    let row = (2 * l + a) * k.dofs;
+                    *ua -= dot(&k.displacement[row..row + k.dofs], x);
+                }
+                let n0 = self.casing.nominal_m[p.node];
+                memo.1.push([n0[0] + u[0], n0[1] + u[1]]);
             }
-            let n0 = self.casing.nominal_m[p.node];
-            ends.push(([n0[0] + u[0], n0[1] + u[1]], v));
         }
-        ends
+        let velocity = |l: usize, p: &NodePrediction| match velocities {
+            Velocities::Frozen(v) => v[l],
+            Velocities::Exact => {
+                let mut v = p.velocity_m_per_s;
+                for (a, va) in v.iter_mut().enumerate() {
+                    let row = (2 * l + a) * k.dofs;
+                    *va -= dot(&k.velocity[row..row + k.dofs], x);
+                }
+                v
+            }
+        };
+        set.preds
+            .iter()
+            .enumerate()
+            .map(|(l, p)| (memo.1[l], velocity(l, p)))
+            .collect()
     }
 
     /// Residual R_l = x_l − F_l(x) of the active set (`preds[l]` belongs to
@@ -114,14 +130,14 @@ impl Step<'_> {
     fn residual(
         &self,
         pred: &DiskState,
-        preds: &[NodePrediction],
-        k: &Coupling,
+        set: &ActiveSet,
+        velocities: Velocities,
         x: &[f64],
         r: &mut [f64],
     ) {
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
-        for (l, &(pos, v)) in self.node_ends(preds, k, x).iter().enumerate() {
+        for (l, &(pos, v)) in self.node_ends(set, x, velocities).iter().enumerate() {
             let c = node_contact_force(&disk, pos, v, kc, friction);
             r[2 * l] = x[2 * l] - c.force_n[0];
             r[2 * l + 1] = x[2 * l + 1] - c.force_n[1];
@@ -129,18 +145,13 @@ impl Step<'_> {
     }
 
     /// ∂R/∂x of [`Self::residual`].
-    fn jacobian(
-        &self,
-        pred: &DiskState,
-        preds: &[NodePrediction],
-        k: &Coupling,
-        x: &[f64],
-    ) -> DenseLu {
+    fn jacobian(&self, pred: &DiskState, set: &ActiveSet, x: &[f64]) -> DenseLu {
+        let k = set.coupling;
         let mut jac = DMatrix::<f64>::zeros(k.dofs, k.dofs);
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
         let s = &self.rotor.end_sensitivity;
-        for (l, &(pos, v)) in self.node_ends(preds, k, x).iter().enumerate() {
+        for (l, &(pos, v)) in self.node_ends(set, x, Velocities::Exact).iter().enumerate() {
             let (_, dj) = node_contact_jacobian(&disk, pos, v, kc, friction);
             let (jp, jv) = (dj.d_relative_position, dj.d_relative_velocity);
             // Δp = p_node − p_disk, Δv = v_disk − v_node; the disk moves by
@@ -173,19 +184,19 @@ impl Step<'_> {
     fn low_rank_jacobian(
         &self,
         pred: &DiskState,
-        preds: &[NodePrediction],
-        k: &Coupling,
+        set: &ActiveSet,
+        velocities: Velocities,
         x: &[f64],
     ) -> LowRankJacobian {
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
         let dyads: Vec<_> = self
-            .node_ends(preds, k, x)
+            .node_ends(set, x, velocities)
             .iter()
             .map(|&(pos, v)| node_contact_principal_stiffness(&disk, pos, v, kc, friction))
             .collect();
         let s = &self.rotor.end_sensitivity;
-        LowRankJacobian::new(&dyads, &k.displacement, [s[0], s[1]])
+        LowRankJacobian::new(&dyads, &set.coupling.displacement, [s[0], s[1]])
     }
 }
 
@@ -202,8 +213,37 @@ struct Coupling {
     velocity: Vec<f64>,
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(a, b)| a * b).sum()
+/// The unknowns of one Newton solve: the active nodes' predictions
+/// (`preds[l]` for the node of x[2l..2l+2]) and their coupling, with the
+/// node positions of the last forces evaluated (forces, positions).
+struct ActiveSet<'a> {
+    preds: &'a [NodePrediction],
+    coupling: &'a Coupling,
+    positions: RefCell<(Vec<f64>, Vec<[f64; 2]>)>,
+}
+
+impl<'a> ActiveSet<'a> {
+    fn new(preds: &'a [NodePrediction], coupling: &'a Coupling) -> Self {
+        ActiveSet {
+            preds,
+            coupling,
+            positions: RefCell::new((Vec::new(), Vec::new())),
+        }
+    }
+}
+
+/// How the node velocities enter a residual evaluation.
+#[derive(Clone, Copy)]
+enum Velocities<'v> {
+    /// From the forces being evaluated: the exact residual.
+    Exact,
+    /// Held at the given values (one per active node). The velocities enter
+    /// only through the slip, and so only through the regularised friction
+    /// sign, whose slope is ε²/v_rel³: holding them during the Newton
+    /// iterations saves half the coupling products, and the converged forces
+    /// are then checked against the exact residual (see
+    /// [`solve_active_set`]).
+    Frozen(&'v [[f64; 2]]),
 }
 
 fn sum_forces(x: &[f64]) -> [f64; 2] {
@@ -390,6 +430,12 @@ fn solve_contacts(
         converged: true,
         ..SolveReport::default()
     };
+    // Nodes that already penetrate with the starting forces join at once,
+    // which saves a second round in most steps where the arc grows.
+    for j in penetrating_outside(step, pred, &preds, &active, &x) {
+        active.push(j);
+        x.extend([0.0, 0.0]);
+    }
     for _ in 0..ACTIVE_SET_ROUNDS {
         if !active.is_empty() {
             let aligned: Vec<NodePrediction> = active
@@ -402,43 +448,19 @@ fn solve_contacts(
                 })
                 .collect();
             let coupling = cache.couplings.coupling(step, &active);
-            let residual =
-                |xv: &[f64], rv: &mut [f64]| step.residual(pred, &aligned, coupling, xv, rv);
-            let start = x.clone();
-            // A fresh low-rank factorisation per solve: one kept from an
-            // earlier step has turned with the contact normals (see
-            // LowRankJacobian::REUSE_RATE).
-            let mut low_rank = ChordJacobian::default();
-            let mut r = newton::solve_chord(
+            let r = solve_active_set(
+                step,
+                pred,
+                &aligned,
+                coupling,
                 &mut x,
                 force_scale,
-                &active,
-                &mut low_rank,
-                residual,
-                |xv| step.low_rank_jacobian(pred, &aligned, coupling, xv),
+                &mut cache.exact,
             );
-            if !r.converged {
-                // The approximation does not contract here (near sticking):
-                // the exact Jacobian from the same start.
-                x = start;
-                let exact = newton::solve_chord(
-                    &mut x,
-                    force_scale,
-                    &active,
-                    &mut cache.exact,
-                    residual,
-                    |xv| step.jacobian(pred, &aligned, coupling, xv),
-                );
-                r = newton::ChordReport {
-                    iterations: r.iterations + exact.iterations,
-                    factorisations: r.factorisations + exact.factorisations,
-                    converged: exact.converged,
-                };
-                report.exact_fallbacks += 1;
-            }
             report.iterations += r.iterations;
             report.factorisations += r.factorisations;
             report.max_iterations = report.max_iterations.max(r.iterations);
+            report.exact_fallbacks += r.exact_fallbacks;
             report.converged &= r.converged;
         }
         let added = penetrating_outside(step, pred, &preds, &active, &x);
@@ -459,6 +481,67 @@ fn solve_contacts(
     (contacts, report)
 }
 
+/// Newton on one active set, from the start `x`:
+/// 1. chord iterations with the low-rank Jacobian (a fresh factorisation:
+///    one kept from an earlier step has turned with the contact normals, see
+///    `LowRankJacobian::REUSE_RATE`) and the node velocities frozen at
+///    their values for the start forces;
+/// 2. the exact residual (velocities from the converged forces) must then
+///    be within the tolerance too; if not, the low-rank iterations go on
+///    with the exact residual;
+/// 3. where the low-rank Jacobian does not contract (near sticking, where
+///    the slip terms it drops matter) the exact Jacobian, from the start.
+fn solve_active_set(
+    step: &Step,
+    pred: &DiskState,
+    aligned: &[NodePrediction],
+    coupling: &Coupling,
+    x: &mut Vec<f64>,
+    force_scale: f64,
+    exact_cache: &mut ChordJacobian<DenseLu>,
+) -> SolveReport {
+    let start = x.clone();
+    let set = ActiveSet::new(aligned, coupling);
+    let frozen: Vec<[f64; 2]> = step
+        .node_ends(&set, &start, Velocities::Exact)
+        .iter()
+        .map(|e| e.1)
+        .collect();
+    let mut report = SolveReport::default();
+    let mut tally = |r: newton::ChordReport| {
+        report.iterations += r.iterations;
+        report.factorisations += r.factorisations;
+        r.converged
+    };
+    let low_rank = |x: &mut [f64], v: Velocities| {
+        newton::solve_chord(
+            x,
+            force_scale,
+            &[],
+            &mut ChordJacobian::default(),
+            |xv, rv| step.residual(pred, &set, v, xv, rv),
+            |xv| step.low_rank_jacobian(pred, &set, v, xv),
+        )
+    };
+    if tally(low_rank(x, Velocities::Frozen(&frozen))) && tally(low_rank(x, Velocities::Exact)) {
+        report.converged = true;
+        return report;
+    }
+    x.clone_from(&start);
+    let key: Vec<usize> = aligned.iter().map(|p| p.node).collect();
+    let exact = newton::solve_chord(
+        x,
+        force_scale,
+        &key,
+        exact_cache,
+        |xv, rv| step.residual(pred, &set, Velocities::Exact, xv, rv),
+        |xv| step.jacobian(pred, &set, xv),
+    );
+    report.converged = tally(exact);
+    report.exact_fallbacks = 1;
+    report
+}
+
 /// Candidate nodes not in the active set that penetrate the rim with the
 /// current forces.
 fn penetrating_outside(
@@ -473,7 +556,7 @@ fn penetrating_outside(
         .iter()
         .filter(|p| !active.contains(&p.node))
         .filter(|p| {
-            let (pos, _) = step.node_with(p, active, x);
+            let pos = step.node_position_with(p, active, x);
             squared_distance(pos, [y[0], y[1]]) < step.disk_radius_m * step.disk_radius_m
         })
         .map(|p| p.node)
@@ -502,7 +585,7 @@ fn record(
     let near = candidates(step, y);
     let gap_of = |i: usize, u: [f64; 2]| {
         let n = step.casing.nominal_m[i];
-        step.disk_radius_m - (n[0] + u[0] - y[0]).hypot(n[1] + u[1] - y[1])
+        step.disk_radius_m - squared_distance([n[0] + u[0], n[1] + u[1]], [y[0], y[1]]).sqrt()
     };
     let nearest_far_m2 = (0..step.casing.nodes)
         .filter(|i| !near.contains(i))

@@ -28,6 +28,7 @@
 //! caller uses the exact Jacobian.
 
 use super::newton::Factorisation;
+use crate::solve::dot::dot;
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
 /// J̃ = I + P Qᵀ C, factorised through the Woodbury identity.
@@ -92,13 +93,7 @@ impl Factorisation for LowRankJacobian {
     fn solve_in_place(&self, r: &mut [f64]) -> bool {
         let n = self.p.len();
         let dofs = 2 * n;
-        let mut y = DVector::from_fn(n, |l, _| {
-            self.w[l * dofs..(l + 1) * dofs]
-                .iter()
-                .zip(r.iter())
-                .map(|(a, b)| a * b)
-                .sum()
-        });
+        let mut y = DVector::from_fn(n, |l, _| dot(&self.w[l * dofs..(l + 1) * dofs], r));
         if !self.lu.solve_mut(&mut y) {
             return false;
         }
