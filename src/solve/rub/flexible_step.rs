@@ -279,7 +279,14 @@ pub(super) fn run(
     let y0 = rotor.disk(&state_r, 0.0);
     let initial = Sample {
         unbalance_n: rotor.unbalance_force(0.0),
-        ..record(&step, &state_c, 0.0, &y0, &contacts)
+        ..record(
+            &step,
+            &state_c,
+            0.0,
+            &y0,
+            &contacts,
+            contact_state_of(&step, &state_c, &y0, &contacts),
+        )
     };
     let mut rec = Recorder::new(scenario, &initial);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
@@ -292,7 +299,7 @@ pub(super) fn run(
         casing.predict(&mut state_c, &contacts);
         let phasor = rotor.phasor(t1);
         let pred = rotor.disk_at(&state_r, phasor);
-        let (solved, report) = solve_contacts(
+        let (solved, report, contact) = solve_contacts(
             &step,
             &state_c,
             &pred,
@@ -315,7 +322,7 @@ pub(super) fn run(
         let y = step.disk_with(&pred, total_on_disk(&contacts));
         let sample = Sample {
             unbalance_n: rotor.unbalance_force_at(phasor),
-            ..record(&step, &state_c, t1, &y, &contacts)
+            ..record(&step, &state_c, t1, &y, &contacts, contact)
         };
         if rec.accept(&sample)? {
             break;
@@ -405,7 +412,7 @@ fn solve_contacts(
     before: &[(usize, [f64; 2])],
     force_scale: f64,
     cache: &mut Jacobians,
-) -> (Contacts, SolveReport) {
+) -> (Contacts, SolveReport, ContactState) {
     let mut nodes = candidates(step, pred);
     for &(j, _) in previous {
         if !nodes.contains(&j) {
@@ -472,13 +479,32 @@ fn solve_contacts(
             x.extend([0.0, 0.0]);
         }
     }
-    let contacts = active
+    // The end positions of the candidates under the solved forces give the
+    // step's contact state directly.
+    let near: Vec<(usize, [f64; 2])> = preds
+        .iter()
+        .map(|p| (p.node, step.node_position_with(p, &active, &x)))
+        .collect();
+    let y = step.disk_with(pred, sum_forces(&x));
+    // A node is in contact when it penetrates the rim at the solution. An
+    // active node that has come out of contact carries a force within the
+    // Newton tolerance of zero (not always exactly zero): it is dropped, so
+    // that it is not counted as a contact (the contact fraction and impact
+    // count are ground-truth labels).
+    let r2 = step.disk_radius_m * step.disk_radius_m;
+    let penetrates = |j: usize| {
+        near.iter()
+            .find(|n| n.0 == j)
+            .is_some_and(|n| squared_distance(n.1, [y[0], y[1]]) < r2)
+    };
+    let contacts: Contacts = active
         .iter()
         .enumerate()
-        .filter(|(l, _)| x[2 * l] != 0.0 || x[2 * l + 1] != 0.0)
+        .filter(|&(l, &j)| (x[2 * l] != 0.0 || x[2 * l + 1] != 0.0) && penetrates(j))
         .map(|(l, &j)| (j, [x[2 * l], x[2 * l + 1]]))
         .collect();
-    (contacts, report)
+    let state = contact_state(step, &y, &near, &contacts);
+    (contacts, report, state)
 }
 
 /// Newton on one active set, from the start `x`:
@@ -563,54 +589,93 @@ fn penetrating_outside(
         .collect()
 }
 
+/// The contact state of a step: the largest penetration over the ring
+/// (negative: the smallest gap) and the total normal force Σ k_c·d of the
+/// nodes in contact.
+#[derive(Debug, Clone, Copy)]
+struct ContactState {
+    penetration_m: f64,
+    normal_n: f64,
+}
+
+/// The contact state for the disk at `y` from the end positions `near` of
+/// the nodes near the rim, (node, position). Nodes not in `near` are taken at
+/// their undeformed positions: they are farther than the search margin from
+/// the rim, so that is their true gap to well within their displacement.
+fn contact_state(
+    step: &Step,
+    y: &DiskState,
+    near: &[(usize, [f64; 2])],
+    contacts: &[(usize, [f64; 2])],
+) -> ContactState {
+    let centre = [y[0], y[1]];
+    let nearest_far_m2 = (0..step.casing.nodes)
+        .filter(|i| !near.iter().any(|n| n.0 == *i))
+        .map(|i| squared_distance(step.casing.nominal_m[i], centre))
+        .fold(f64::INFINITY, f64::min);
+    let mut penetration_m = step.disk_radius_m - nearest_far_m2.sqrt();
+    let mut normal_n = 0.0;
+    for &(i, pos) in near {
+        let d = step.disk_radius_m - squared_distance(pos, centre).sqrt();
+        penetration_m = penetration_m.max(d);
+        if contacts.iter().any(|c| c.0 == i) {
+            normal_n += step.stator.contact_stiffness_n_per_m * d.max(0.0);
+        }
+    }
+    ContactState {
+        penetration_m,
+        normal_n,
+    }
+}
+
+/// [`contact_state`] from the casing's state (modal plus residual
+/// displacement of every node near the rim), for a state the contact solve
+/// has not produced (the start of the run).
+fn contact_state_of(
+    step: &Step,
+    state_c: &ModalState,
+    y: &DiskState,
+    contacts: &[(usize, [f64; 2])],
+) -> ContactState {
+    let ring: Vec<(usize, [f64; 2])> = contacts.iter().map(|&(j, f)| (j, [-f[0], -f[1]])).collect();
+    let out = step.casing.outputs(state_c);
+    let near: Vec<(usize, [f64; 2])> = candidates(step, y)
+        .into_iter()
+        .map(|i| {
+            let (um, ur) = (
+                step.casing.modal_displacement(&out, i),
+                step.casing.residual_displacement(i, &ring),
+            );
+            let n = step.casing.nominal_m[i];
+            (i, [n[0] + um[0] + ur[0], n[1] + um[1] + ur[1]])
+        })
+        .collect();
+    contact_state(step, y, &near, contacts)
+}
+
 /// Sample with the casing probe displacement (modal + residual) and the
-/// contact state: the largest penetration over the ring (negative: the
-/// smallest gap) and the total normal force Σ k_c·d of the nodes in contact.
+/// contact state.
 fn record(
     step: &Step,
     state_c: &ModalState,
     t: f64,
     y: &DiskState,
     contacts: &[(usize, [f64; 2])],
+    state: ContactState,
 ) -> Sample {
     let ring: Vec<(usize, [f64; 2])> = contacts.iter().map(|&(j, f)| (j, [-f[0], -f[1]])).collect();
     let probe = step.stator.probe_node;
     let out = step.casing.outputs(state_c);
     let um = step.casing.modal_displacement(&out, probe);
     let ur = step.casing.residual_displacement(probe, &ring);
-    // Penetration of every node: with its displacement where it is a
-    // candidate, at its undeformed position elsewhere (those are farther
-    // than the search margin from the rim, so that is their true gap to well
-    // within their displacement).
-    let near = candidates(step, y);
-    let gap_of = |i: usize, u: [f64; 2]| {
-        let n = step.casing.nominal_m[i];
-        step.disk_radius_m - squared_distance([n[0] + u[0], n[1] + u[1]], [y[0], y[1]]).sqrt()
-    };
-    let nearest_far_m2 = (0..step.casing.nodes)
-        .filter(|i| !near.contains(i))
-        .map(|i| squared_distance(step.casing.nominal_m[i], [y[0], y[1]]))
-        .fold(f64::INFINITY, f64::min);
-    let mut penetration = step.disk_radius_m - nearest_far_m2.sqrt();
-    let mut normal = 0.0;
-    for &i in &near {
-        let um = step.casing.modal_displacement(&out, i);
-        let ur = step.casing.residual_displacement(i, &ring);
-        let d = gap_of(i, [um[0] + ur[0], um[1] + ur[1]]);
-        penetration = penetration.max(d);
-        if contacts.iter().any(|c| c.0 == i) {
-            normal += step.stator.contact_stiffness_n_per_m * d.max(0.0);
-        }
-    }
-    let total = total_on_disk(contacts);
     Sample {
         time_s: t,
         disk: *y,
         casing_m: [um[0] + ur[0], um[1] + ur[1]],
-        rub_n: total,
-        normal_n: normal,
+        rub_n: total_on_disk(contacts),
+        normal_n: state.normal_n,
         unbalance_n: [0.0, 0.0],
-        penetration_m: penetration,
+        penetration_m: state.penetration_m,
         nodes_in_contact: contacts.len() as u32,
     }
 }
