@@ -437,12 +437,12 @@ fn solve_contacts(
         converged: true,
         ..SolveReport::default()
     };
-    // Nodes that already penetrate with the starting forces join at once,
-    // which saves a second round in most steps where the arc grows.
-    for j in penetrating_outside(step, pred, &preds, &active, &x) {
-        active.push(j);
-        x.extend([0.0, 0.0]);
-    }
+    // The end positions of the candidates under the current forces; nodes
+    // that already penetrate with the starting forces join at once, which
+    // saves a second round in most steps where the arc grows.
+    let mut near = candidate_ends(step, &preds, &active, &x);
+    let early = penetrating_outside(step, pred, &near, &active, &x);
+    grow(&mut active, &mut x, early);
     for _ in 0..ACTIVE_SET_ROUNDS {
         if !active.is_empty() {
             let aligned: Vec<NodePrediction> = active
@@ -469,22 +469,15 @@ fn solve_contacts(
             report.max_iterations = report.max_iterations.max(r.iterations);
             report.exact_fallbacks += r.exact_fallbacks;
             report.converged &= r.converged;
+            near = candidate_ends(step, &preds, &active, &x);
         }
-        let added = penetrating_outside(step, pred, &preds, &active, &x);
+        let added = penetrating_outside(step, pred, &near, &active, &x);
         if added.is_empty() {
             break;
         }
-        for j in added {
-            active.push(j);
-            x.extend([0.0, 0.0]);
-        }
+        // (the new nodes start at zero force, so `near` stays valid)
+        grow(&mut active, &mut x, added);
     }
-    // The end positions of the candidates under the solved forces give the
-    // step's contact state directly.
-    let near: Vec<(usize, [f64; 2])> = preds
-        .iter()
-        .map(|p| (p.node, step.node_position_with(p, &active, &x)))
-        .collect();
     let y = step.disk_with(pred, sum_forces(&x));
     // A node is in contact when it penetrates the rim at the solution. An
     // active node that has come out of contact carries a force within the
@@ -568,25 +561,43 @@ fn solve_active_set(
     report
 }
 
-/// Candidate nodes not in the active set that penetrate the rim with the
-/// current forces.
+/// End-of-step positions (node, position) of the candidates when the
+/// active nodes carry the forces `x`.
+fn candidate_ends(
+    step: &Step,
+    preds: &[NodePrediction],
+    active: &[usize],
+    x: &[f64],
+) -> Vec<(usize, [f64; 2])> {
+    preds
+        .iter()
+        .map(|p| (p.node, step.node_position_with(p, active, x)))
+        .collect()
+}
+
+/// Candidate nodes not in the active set that penetrate the rim under the
+/// forces `x`, from their end positions `near`.
 fn penetrating_outside(
     step: &Step,
     pred: &DiskState,
-    preds: &[NodePrediction],
+    near: &[(usize, [f64; 2])],
     active: &[usize],
     x: &[f64],
 ) -> Vec<usize> {
     let y = step.disk_with(pred, sum_forces(x));
-    preds
-        .iter()
-        .filter(|p| !active.contains(&p.node))
-        .filter(|p| {
-            let pos = step.node_position_with(p, active, x);
-            squared_distance(pos, [y[0], y[1]]) < step.disk_radius_m * step.disk_radius_m
-        })
-        .map(|p| p.node)
+    let r2 = step.disk_radius_m * step.disk_radius_m;
+    near.iter()
+        .filter(|(j, pos)| !active.contains(j) && squared_distance(*pos, [y[0], y[1]]) < r2)
+        .map(|n| n.0)
         .collect()
+}
+
+/// Add the nodes `added` to the active set, with zero starting force.
+fn grow(active: &mut Vec<usize>, x: &mut Vec<f64>, added: Vec<usize>) {
+    for j in added {
+        active.push(j);
+        x.extend([0.0, 0.0]);
+    }
 }
 
 /// The contact state of a step: the largest penetration over the ring
@@ -609,16 +620,24 @@ fn contact_state(
     contacts: &[(usize, [f64; 2])],
 ) -> ContactState {
     let centre = [y[0], y[1]];
+    let mut is_near = vec![false; step.casing.nodes];
+    for n in near {
+        is_near[n.0] = true;
+    }
     let nearest_far_m2 = (0..step.casing.nodes)
-        .filter(|i| !near.iter().any(|n| n.0 == *i))
+        .filter(|&i| !is_near[i])
         .map(|i| squared_distance(step.casing.nominal_m[i], centre))
         .fold(f64::INFINITY, f64::min);
     let mut penetration_m = step.disk_radius_m - nearest_far_m2.sqrt();
+    let mut in_contact = vec![false; step.casing.nodes];
+    for c in contacts {
+        in_contact[c.0] = true;
+    }
     let mut normal_n = 0.0;
     for &(i, pos) in near {
         let d = step.disk_radius_m - squared_distance(pos, centre).sqrt();
         penetration_m = penetration_m.max(d);
-        if contacts.iter().any(|c| c.0 == i) {
+        if in_contact[i] {
             normal_n += step.stator.contact_stiffness_n_per_m * d.max(0.0);
         }
     }
