@@ -35,6 +35,9 @@ struct Step<'a> {
 struct NodePrediction {
     node: usize,
     displacement_m: [f64; 2],
+    /// Only the nodes of an active set need it (for the slip), so it is
+    /// computed when a node joins one, and NaN before (a use by mistake
+    /// would show as a non-finite force, which stops the run).
     velocity_m_per_s: [f64; 2],
 }
 
@@ -425,7 +428,7 @@ fn solve_contacts(
         .map(|&i| NodePrediction {
             node: i,
             displacement_m: step.casing.modal_displacement(&out, i),
-            velocity_m_per_s: step.casing.velocity(&out, i),
+            velocity_m_per_s: [f64::NAN; 2],
         })
         .collect();
     let mut active: Vec<usize> = previous.iter().map(|c| c.0).collect();
@@ -440,7 +443,14 @@ fn solve_contacts(
     // The end positions of the candidates under the current forces; nodes
     // that already penetrate with the starting forces join at once, which
     // saves a second round in most steps where the arc grows.
-    let mut near = candidate_ends(step, &preds, &active, &x);
+    // (the active nodes' own positions are not needed for that: a solve
+    // follows whenever the set is not empty, and recomputes them)
+    let outside: Vec<NodePrediction> = preds
+        .iter()
+        .filter(|p| !active.contains(&p.node))
+        .copied()
+        .collect();
+    let mut near = candidate_ends(step, &outside, &active, &x, &[]);
     let early = penetrating_outside(step, pred, &near, &active, &x);
     grow(&mut active, &mut x, early);
     for _ in 0..ACTIVE_SET_ROUNDS {
@@ -448,14 +458,15 @@ fn solve_contacts(
             let aligned: Vec<NodePrediction> = active
                 .iter()
                 .map(|j| {
-                    *preds
-                        .iter()
-                        .find(|p| p.node == *j)
-                        .expect("active node is a candidate")
+                    let p = preds.iter().find(|p| p.node == *j);
+                    NodePrediction {
+                        velocity_m_per_s: step.casing.velocity(&out, *j),
+                        ..*p.expect("active node is a candidate")
+                    }
                 })
                 .collect();
             let coupling = cache.couplings.coupling(step, &active);
-            let r = solve_active_set(
+            let (r, positions) = solve_active_set(
                 step,
                 pred,
                 &aligned,
@@ -469,7 +480,8 @@ fn solve_contacts(
             report.max_iterations = report.max_iterations.max(r.iterations);
             report.exact_fallbacks += r.exact_fallbacks;
             report.converged &= r.converged;
-            near = candidate_ends(step, &preds, &active, &x);
+            let known: Vec<(usize, [f64; 2])> = active.iter().copied().zip(positions).collect();
+            near = candidate_ends(step, &preds, &active, &x, &known);
         }
         let added = penetrating_outside(step, pred, &near, &active, &x);
         if added.is_empty() {
@@ -518,7 +530,7 @@ fn solve_active_set(
     x: &mut Vec<f64>,
     force_scale: f64,
     exact_cache: &mut ChordJacobian<DenseLu>,
-) -> SolveReport {
+) -> (SolveReport, Vec<[f64; 2]>) {
     let start = x.clone();
     let set = ActiveSet::new(aligned, coupling);
     let frozen: Vec<[f64; 2]> = step
@@ -542,9 +554,17 @@ fn solve_active_set(
             |xv| step.low_rank_jacobian(pred, &set, v, xv),
         )
     };
+    // The active nodes' end positions at the solution (the last residual
+    // evaluation was there, so they come from the memo).
+    let positions = |x: &[f64]| -> Vec<[f64; 2]> {
+        step.node_ends(&set, x, Velocities::Frozen(&frozen))
+            .iter()
+            .map(|e| e.0)
+            .collect()
+    };
     if tally(low_rank(x, Velocities::Frozen(&frozen))) && tally(low_rank(x, Velocities::Exact)) {
         report.converged = true;
-        return report;
+        return (report, positions(x));
     }
     x.clone_from(&start);
     let key: Vec<usize> = aligned.iter().map(|p| p.node).collect();
@@ -558,20 +578,25 @@ fn solve_active_set(
     );
     report.converged = tally(exact);
     report.exact_fallbacks = 1;
-    report
+    (report, positions(x))
 }
 
 /// End-of-step positions (node, position) of the candidates when the
-/// active nodes carry the forces `x`.
+/// active nodes carry the forces `x`; those in `known` (node, position) are
+/// taken from there.
 fn candidate_ends(
     step: &Step,
     preds: &[NodePrediction],
     active: &[usize],
     x: &[f64],
+    known: &[(usize, [f64; 2])],
 ) -> Vec<(usize, [f64; 2])> {
     preds
         .iter()
-        .map(|p| (p.node, step.node_position_with(p, active, x)))
+        .map(|p| match known.iter().find(|k| k.0 == p.node) {
+            Some(&k) => k,
+            None => (p.node, step.node_position_with(p, active, x)),
+        })
         .collect()
 }
 
