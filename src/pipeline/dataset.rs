@@ -14,7 +14,9 @@ use super::rows::{FEATURES_SCHEMA_VERSION, features_schema};
 use super::run_scenario::{RunContext, SlotResult, run_slot};
 use super::table::{Row, TableSchema};
 use super::waveforms::waveforms_schema;
-use crate::io::{DatasetWriter, read_batches, sha256_file, write_batch, write_text_atomic};
+use crate::io::{
+    DatasetWriter, ROW_GROUP_ROWS, read_batches, sha256_file, write_batch, write_text_atomic,
+};
 use arrow_array::RecordBatch;
 use features::FeatureExtractor;
 use generators::{Recipe, Split, shard_indices};
@@ -330,8 +332,7 @@ fn write_failures(
     failures: &[Failure],
 ) -> Result<FileEntry, PipelineError> {
     let rel = Layout::failures_rel(shard);
-    let rows: Vec<Row> = failures.iter().map(failure_row).collect();
-    let batch = failures_schema().batch(&rows)?;
+    let schema = failures_schema();
     let meta = footer(
         job.name,
         job.recipe,
@@ -339,7 +340,13 @@ fn write_failures(
         "failures",
         &shard.tag(),
     );
-    let n = write_batch(&layout.path(&rel), &batch, &meta)?;
+    // In row-group-sized parts, so that only one part's rows exist at a time.
+    let mut w = DatasetWriter::create(&layout.path(&rel), schema.arrow(), &meta)?;
+    for part in failures.chunks(ROW_GROUP_ROWS) {
+        let rows: Vec<Row> = part.iter().map(failure_row).collect();
+        w.write(&schema.batch(&rows)?)?;
+    }
+    let n = w.finish()?;
     entry(layout, rel, n)
 }
 
@@ -403,12 +410,14 @@ pub fn generate(
             job, &layout, o.shard, &work, &chunk_ids, t, schema,
         )?);
     }
-    let failures: Vec<Failure> = records.iter().flat_map(|r| r.failures.clone()).collect();
-    files.push(write_failures(job, &layout, o.shard, &failures)?);
     let mut counts = Counts::default();
     for r in &records {
         counts.add_slots(&r.slots, r.failures.len());
     }
+    // Moved, not copied: the failures are the one part of the run kept in
+    // memory to the end (for the manifest).
+    let failures: Vec<Failure> = records.into_iter().flat_map(|r| r.failures).collect();
+    files.push(write_failures(job, &layout, o.shard, &failures)?);
     let manifest = ShardManifest {
         recipe: job.name.into(),
         recipe_toml: job.recipe_toml.clone(),
