@@ -3,7 +3,7 @@
 //! the end of the step (paper eqs. 1–6 with the disk and the casing both
 //! responding to the forces within the step).
 
-use super::casing_plant::CasingPlant;
+use super::casing_plant::{CasingPlant, ModalOutputs};
 use super::low_rank_jacobian::LowRankJacobian;
 use super::newton::{self, ChordJacobian, DenseLu};
 use super::recorder::Recorder;
@@ -293,7 +293,7 @@ pub(super) fn run(
     };
     let mut rec = Recorder::new(scenario, &initial);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
-    let mut jacobians = Jacobians::default();
+    let mut cache = StepCache::default();
     let mut before: Contacts = Vec::new(); // the contacts of the step before
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
@@ -309,7 +309,7 @@ pub(super) fn run(
             &contacts,
             &before,
             force_scale,
-            &mut jacobians,
+            &mut cache,
         );
         before = std::mem::take(&mut contacts);
         rec.stats.max_newton_iterations =
@@ -370,7 +370,7 @@ struct SolveReport {
 /// casing coupling of the last active set (the set is unchanged from one
 /// step to the next about half the time).
 #[derive(Default)]
-struct Jacobians {
+struct StepCache {
     exact: ChordJacobian<DenseLu>,
     couplings: CouplingCache,
 }
@@ -406,7 +406,7 @@ fn extrapolate(last: [f64; 2], before: Option<[f64; 2]>) -> [f64; 2] {
 
 /// Solve the end-of-step contact forces: Newton on the active set, grown
 /// until no other candidate node penetrates. Returns the contacts (force on
-/// the disk per node) and the Newton work.
+/// the disk per node), the Newton work and the step's contact state.
 fn solve_contacts(
     step: &Step,
     state_c: &ModalState,
@@ -414,7 +414,7 @@ fn solve_contacts(
     previous: &[(usize, [f64; 2])],
     before: &[(usize, [f64; 2])],
     force_scale: f64,
-    cache: &mut Jacobians,
+    cache: &mut StepCache,
 ) -> (Contacts, SolveReport, ContactState) {
     let mut nodes = candidates(step, pred);
     for &(j, _) in previous {
@@ -455,16 +455,7 @@ fn solve_contacts(
     grow(&mut active, &mut x, early);
     for _ in 0..ACTIVE_SET_ROUNDS {
         if !active.is_empty() {
-            let aligned: Vec<NodePrediction> = active
-                .iter()
-                .map(|j| {
-                    let p = preds.iter().find(|p| p.node == *j);
-                    NodePrediction {
-                        velocity_m_per_s: step.casing.velocity(&out, *j),
-                        ..*p.expect("active node is a candidate")
-                    }
-                })
-                .collect();
+            let aligned = active_predictions(step, &out, &preds, &active);
             let coupling = cache.couplings.coupling(step, &active);
             let (r, positions) = solve_active_set(
                 step,
@@ -491,25 +482,56 @@ fn solve_contacts(
         grow(&mut active, &mut x, added);
     }
     let y = step.disk_with(pred, sum_forces(&x));
-    // A node is in contact when it penetrates the rim at the solution. An
-    // active node that has come out of contact carries a force within the
-    // Newton tolerance of zero (not always exactly zero): it is dropped, so
-    // that it is not counted as a contact (the contact fraction and impact
-    // count are ground-truth labels).
+    let contacts = in_contact(step, &y, &near, &active, &x);
+    let state = contact_state(step, &y, &near, &contacts);
+    (contacts, report, state)
+}
+
+/// The predictions of the active nodes, in the active set's order, with
+/// their slip velocities (which only active nodes need).
+fn active_predictions(
+    step: &Step,
+    out: &ModalOutputs,
+    preds: &[NodePrediction],
+    active: &[usize],
+) -> Vec<NodePrediction> {
+    active
+        .iter()
+        .map(|&j| NodePrediction {
+            velocity_m_per_s: step.casing.velocity(out, j),
+            ..*preds
+                .iter()
+                .find(|p| p.node == j)
+                .expect("active node is a candidate")
+        })
+        .collect()
+}
+
+/// The contacts of the solution: the active nodes that penetrate the rim
+/// (disk at `y`, node end positions `near`), with their forces. An active
+/// node that has come out of contact carries a force within the Newton
+/// tolerance of zero (not always exactly zero): it is dropped, so that it is
+/// not counted as a contact (the contact fraction and the impact count are
+/// ground-truth labels).
+fn in_contact(
+    step: &Step,
+    y: &DiskState,
+    near: &[(usize, [f64; 2])],
+    active: &[usize],
+    x: &[f64],
+) -> Contacts {
     let r2 = step.disk_radius_m * step.disk_radius_m;
     let penetrates = |j: usize| {
         near.iter()
             .find(|n| n.0 == j)
             .is_some_and(|n| squared_distance(n.1, [y[0], y[1]]) < r2)
     };
-    let contacts: Contacts = active
+    active
         .iter()
         .enumerate()
         .filter(|&(l, &j)| (x[2 * l] != 0.0 || x[2 * l + 1] != 0.0) && penetrates(j))
         .map(|(l, &j)| (j, [x[2 * l], x[2 * l + 1]]))
-        .collect();
-    let state = contact_state(step, &y, &near, &contacts);
-    (contacts, report, state)
+        .collect()
 }
 
 /// Newton on one active set, from the start `x`:
