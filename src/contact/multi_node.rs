@@ -104,13 +104,7 @@ pub fn node_contact_jacobian(
     if c.normal_n <= 0.0 {
         return (c, NodeContactJacobian::default());
     }
-    let rel = [
-        node_m[0] - disk.position_m[0],
-        node_m[1] - disk.position_m[1],
-    ];
-    let r = dot(rel, rel).sqrt();
-    let n = [rel[0] / r, rel[1] / r];
-    let t = tangent(n);
+    let (r, n, t) = contact_frame(disk, node_m);
     let dv = [
         disk.velocity_m_per_s[0] - node_v[0],
         disk.velocity_m_per_s[1] - node_v[1],
@@ -143,6 +137,18 @@ pub fn node_contact_jacobian(
     )
 }
 
+/// Distance r from the disk centre to a node in contact, and the contact
+/// frame there: the normal n̂ (disk centre to node) and the tangent t̂.
+fn contact_frame(disk: &DiskKinematics, node_m: Vec2) -> (f64, Vec2, Vec2) {
+    let rel = [
+        node_m[0] - disk.position_m[0],
+        node_m[1] - disk.position_m[1],
+    ];
+    let r = dot(rel, rel).sqrt();
+    let n = [rel[0] / r, rel[1] / r];
+    (r, n, tangent(n))
+}
+
 /// The principal part of the node law's stiffness ∂F/∂(p_node − p_disk)
 /// as a rank-one dyad p qᵀ: with q = n̂ and p = k_c (n̂ + μ sgn_ε(v_rel) t̂),
 /// it is the change of the normal force k_c·d along n̂ carried into the
@@ -163,13 +169,7 @@ pub fn node_contact_principal_stiffness(
     if c.normal_n <= 0.0 {
         return None;
     }
-    let rel = [
-        node_m[0] - disk.position_m[0],
-        node_m[1] - disk.position_m[1],
-    ];
-    let r = dot(rel, rel).sqrt();
-    let n = [rel[0] / r, rel[1] / r];
-    let t = tangent(n);
+    let (_, n, t) = contact_frame(disk, node_m);
     let mu_s = friction.coefficient * friction.sign(c.slip_m_per_s);
     let p = [
         stiffness_n_per_m * (n[0] + mu_s * t[0]),
