@@ -9,13 +9,12 @@
 //! a decaying transient; `--dts` lists the steps to compare (default
 //! 1e-4,5e-5,2.5e-5 s).
 
-use rubgen::contact::{ClearanceGeometry, Friction};
+use rubgen::contact::ClearanceGeometry;
 use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
 use rubgen::pipeline::{SpectralPeak, spectral_peaks};
 use rubgen::solve::rub::{
-    DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, RubScenario, Start, Stator, defaults,
-    simulate,
+    FlexibleCasing, Integration, RubScenario, Start, Stator, defaults, simulate,
 };
 use std::time::Instant;
 
@@ -30,17 +29,11 @@ fn case(speed_hz: f64, unbalance_kgm: f64, dt_s: f64, settle_s: f64) -> RubScena
         speed_hz,
         unbalance_kgm,
         unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing {
-            solver_cutoff_hz: params.cutoff_hz,
-            probe_node: (params.circumferential_elements as f64
-                * defaults::PROBE_NODE_FRACTION_OF_RING)
-                .round() as usize,
+        stator: Stator::FlexibleCasing(FlexibleCasing::with_defaults(
             params,
-            contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-            friction: Friction::coulomb(0.02),
-            geometry: ClearanceGeometry::concentric(),
-            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
-        }),
+            0.02,
+            ClearanceGeometry::concentric(),
+        )),
         integration: Integration {
             dt_s,
             min_settle_s: settle_s,

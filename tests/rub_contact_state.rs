@@ -12,13 +12,10 @@
 //! impacts (measured with `rubgen simulate` on one train-10k scenario:
 //! 19 106 of 30 001 samples "in contact" with no penetration).
 
-use rubgen::contact::{ClearanceGeometry, Friction};
+use rubgen::contact::ClearanceGeometry;
 use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
-use rubgen::solve::rub::{
-    DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, RubScenario, Start, Stator, defaults,
-    simulate,
-};
+use rubgen::solve::rub::{FlexibleCasing, Integration, RubScenario, Start, Stator, simulate};
 
 /// The paper's eccentric geometry (5 mm offset: 15/5 mm largest/smallest
 /// gap) below the first critical speed, at 41 Hz with 0.18 kg·m and
@@ -37,15 +34,11 @@ fn eccentric_partial_rub() -> RubScenario {
         speed_hz: 41.0,
         unbalance_kgm: 0.18,
         unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing {
-            solver_cutoff_hz: params.cutoff_hz,
+        stator: Stator::FlexibleCasing(FlexibleCasing::with_defaults(
             params,
-            contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-            friction: Friction::coulomb(0.02),
-            geometry: ClearanceGeometry::eccentric(0.005, 0.0),
-            probe_node: 0,
-            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
-        }),
+            0.02,
+            ClearanceGeometry::eccentric(0.005, 0.0),
+        )),
         integration: Integration {
             max_duration_s: 1.5,
             start: Start::LinearSteadyState,

@@ -41,8 +41,7 @@ use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
 use rubgen::pipeline::{SpectralPeak, spectral_peaks};
 use rubgen::solve::rub::{
-    DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, RubScenario, Start, Stator, defaults,
-    simulate,
+    FlexibleCasing, Integration, RubScenario, Start, Stator, defaults, simulate,
 };
 
 /// DESIGN.md V8 limits.
@@ -60,24 +59,17 @@ fn flexible_case(speed_hz: f64, unbalance_kgm: f64, friction: f64, dt_s: f64) ->
     let disk = rotor.disks[0];
     let params = CasingParams::default();
     let clearance_m = params.inner_radius_m - disk.radius_m;
-    let probe_node = (params.circumferential_elements as f64
-        * defaults::PROBE_NODE_FRACTION_OF_RING)
-        .round() as usize;
     RubScenario {
         disk_node: disk.node,
         rotor,
         speed_hz,
         unbalance_kgm,
         unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing {
-            solver_cutoff_hz: params.cutoff_hz,
+        stator: Stator::FlexibleCasing(FlexibleCasing::with_defaults(
             params,
-            contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-            friction: Friction::coulomb(friction),
-            geometry: ClearanceGeometry::concentric(),
-            probe_node,
-            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
-        }),
+            friction,
+            ClearanceGeometry::concentric(),
+        )),
         integration: Integration {
             dt_s,
             max_duration_s: 4.0,

@@ -23,8 +23,8 @@ use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::casing::{CasingParams, reduced_casing};
 use rubgen::model::rotor::Rotor;
 use rubgen::solve::rub::{
-    CasingPlant, DEFAULT_DT_S, DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, RubRun,
-    RubScenario, Start, Stator, defaults, simulate,
+    CasingPlant, DEFAULT_DT_S, FlexibleCasing, Integration, RubRun, RubScenario, Start, Stator,
+    defaults, simulate,
 };
 use std::time::Instant;
 
@@ -89,16 +89,11 @@ fn rigid_ring() -> Stator {
 }
 
 fn flexible(params: &CasingParams) -> Stator {
-    Stator::FlexibleCasing(FlexibleCasing {
-        solver_cutoff_hz: params.cutoff_hz,
-        params: params.clone(),
-        contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-        friction: Friction::coulomb(BENCH_FRICTION),
-        geometry: ClearanceGeometry::concentric(),
-        probe_node: (params.circumferential_elements as f64 * defaults::PROBE_NODE_FRACTION_OF_RING)
-            .round() as usize,
-        search_margin_m: DEFAULT_SEARCH_MARGIN_M,
-    })
+    Stator::FlexibleCasing(FlexibleCasing::with_defaults(
+        params.clone(),
+        BENCH_FRICTION,
+        ClearanceGeometry::concentric(),
+    ))
 }
 
 /// One timed run.

@@ -85,6 +85,27 @@ pub struct FlexibleCasing {
     pub search_margin_m: f64,
 }
 
+impl FlexibleCasing {
+    /// The casing `params` with the default contact stiffness
+    /// ([`defaults::CONTACT_STIFFNESS_N_PER_M`]), Coulomb friction `mu`,
+    /// the clearance `geometry`, the default probe node (a quarter of the
+    /// ring from node 0), the casing's own solver cut-off and the default
+    /// search margin.
+    pub fn with_defaults(params: CasingParams, mu: f64, geometry: ClearanceGeometry) -> Self {
+        FlexibleCasing {
+            solver_cutoff_hz: params.cutoff_hz,
+            probe_node: (params.circumferential_elements as f64
+                * defaults::PROBE_NODE_FRACTION_OF_RING)
+                .round() as usize,
+            params,
+            contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
+            friction: Friction::coulomb(mu),
+            geometry,
+            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
+        }
+    }
+}
+
 /// How a run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Start {
