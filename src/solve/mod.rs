@@ -9,6 +9,7 @@ pub mod harmonic;
 pub mod modal;
 pub mod propagator;
 pub mod rub;
+pub mod small_lu;
 
 pub use campbell::{Branch, Campbell, campbell};
 pub use critical_speeds::{CriticalSpeeds, critical_speeds};

@@ -44,6 +44,9 @@ pub struct CasingPlant {
     end_displacement: Vec<f64>,
     /// ∂v_end/∂f_end (modal part only), likewise.
     end_velocity: Vec<f64>,
+    /// max_i Σ_j |∂v_i,end/∂f_j,end|, (m/s)/N: a bound on the change of any
+    /// node velocity component per newton of the largest force change.
+    pub end_velocity_row_sum_max: f64,
     /// Undeformed contact positions of the ring nodes, m (casing centre offset included).
     pub nominal_m: Vec<[f64; 2]>,
     /// Number of ring nodes.
@@ -132,6 +135,10 @@ impl CasingPlant {
         let end_displacement =
             row_major(&|r, s| modal_sensitivity(&gain_u, r, s) + residual[r * nb + s]);
         let end_velocity = row_major(&|r, s| modal_sensitivity(&gain_v, r, s));
+        let end_velocity_row_sum_max = end_velocity
+            .chunks_exact(nb)
+            .map(|row| row.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
         let nodes = nb / 2;
         let nominal_m = (0..nodes)
             .map(|i| {
@@ -145,6 +152,7 @@ impl CasingPlant {
             residual,
             end_displacement,
             end_velocity,
+            end_velocity_row_sum_max,
             nominal_m,
             nodes,
             kept_modes: nk,
@@ -159,8 +167,9 @@ impl CasingPlant {
 
     /// Modal forces of the contacts, F_k = −Σ_j φ_k(j)·f_j: `contacts` are
     /// (ring node, force of the node on the disk); the ring feels the
-    /// opposite.
-    fn modal_forces(&self, contacts: &[(usize, [f64; 2])]) -> Vec<f64> {
+    /// opposite. The forces at the end of one step are those at the start
+    /// of the next, so the stepper computes them once for both.
+    pub fn modal_forces(&self, contacts: &[(usize, [f64; 2])]) -> Vec<f64> {
         let nk = self.kept_modes;
         let mut f = vec![0.0; nk];
         for &(j, force) in contacts {
@@ -174,19 +183,18 @@ impl CasingPlant {
         f
     }
 
-    /// Advance the modal states over a step with the contact forces
-    /// `contacts` (ring node, force of the node on the disk) at its start.
-    pub fn predict(&self, state: &mut ModalState, contacts: &[(usize, [f64; 2])]) {
-        let f = self.modal_forces(contacts);
-        for ((eta, m), fk) in state.0.iter_mut().zip(&self.modes).zip(&f) {
+    /// Advance the modal states over a step with the modal forces
+    /// `modal_forces` ([`Self::modal_forces`]) at its start.
+    pub fn predict(&self, state: &mut ModalState, modal_forces: &[f64]) {
+        for ((eta, m), fk) in state.0.iter_mut().zip(&self.modes).zip(modal_forces) {
             *eta = m.e * *eta + m.start_gain * fk;
         }
     }
 
-    /// Add the end-of-step contact forces' contribution to the modal states.
-    pub fn add_end_forces(&self, state: &mut ModalState, contacts: &[(usize, [f64; 2])]) {
-        let f = self.modal_forces(contacts);
-        for ((eta, m), fk) in state.0.iter_mut().zip(&self.modes).zip(&f) {
+    /// Add the contribution of the end-of-step modal forces
+    /// ([`Self::modal_forces`]) to the modal states.
+    pub fn add_end_forces(&self, state: &mut ModalState, modal_forces: &[f64]) {
+        for ((eta, m), fk) in state.0.iter_mut().zip(&self.modes).zip(modal_forces) {
             *eta += m.end_gain * fk;
         }
     }
@@ -242,17 +250,21 @@ impl CasingPlant {
 
     /// Σ_l ∂u_i,end/∂f_{active[l]},end · x_l: the end-of-step displacement of
     /// node i under end-of-step ring forces x (x[2l..2l+2] on node
-    /// `active[l]`).
+    /// `active[l]`). Four independent partial sums (x and y components of
+    /// both rows), so the loop is not one chain of dependent additions.
     pub fn end_displacement_response(&self, i: usize, active: &[usize], x: &[f64]) -> [f64; 2] {
         let nb = 2 * self.nodes;
-        let mut u = [0.0; 2];
-        for (a, ua) in u.iter_mut().enumerate() {
-            let row = &self.end_displacement[(2 * i + a) * nb..(2 * i + a + 1) * nb];
-            for (l, &j) in active.iter().enumerate() {
-                *ua += row[2 * j] * x[2 * l] + row[2 * j + 1] * x[2 * l + 1];
-            }
+        let r0 = &self.end_displacement[2 * i * nb..(2 * i + 1) * nb];
+        let r1 = &self.end_displacement[(2 * i + 1) * nb..(2 * i + 2) * nb];
+        let mut acc = [0.0; 4];
+        for (&j, xl) in active.iter().zip(x.chunks_exact(2)) {
+            let (a, b) = (&r0[2 * j..2 * j + 2], &r1[2 * j..2 * j + 2]);
+            acc[0] += a[0] * xl[0];
+            acc[1] += a[1] * xl[1];
+            acc[2] += b[0] * xl[0];
+            acc[3] += b[1] * xl[1];
         }
-        u
+        [acc[0] + acc[1], acc[2] + acc[3]]
     }
 
     /// ∂u_i,end/∂f_j,end (2×2 block, row a of node i, column b of node j).

@@ -88,18 +88,31 @@ impl Step<'_> {
         }
     }
 
-    /// End-of-step position and velocity of every node of the active set
-    /// under its forces `x`: the prediction minus the casing's response G·x
-    /// to the ring forces (the velocity as `velocities` says). The positions
-    /// of the last `x` are kept: the chord solver evaluates the residual and
-    /// the Jacobian at the same forces.
-    fn node_ends(&self, set: &ActiveSet, x: &[f64], velocities: Velocities) -> Vec<NodeEnd> {
+    /// Calls `f` with the end-of-step position and velocity of every node of
+    /// the active set under its forces `x`: the prediction minus the
+    /// casing's response G·x to the ring forces (the velocity as
+    /// `velocities` says). The positions of the last `x` are kept: the chord
+    /// solver evaluates the residual and the Jacobian at the same forces.
+    /// (A callback on the set's own buffer rather than a returned vector:
+    /// this runs several times per Newton iteration.)
+    fn with_node_ends<R>(
+        &self,
+        set: &ActiveSet,
+        x: &[f64],
+        velocities: Velocities,
+        f: impl FnOnce(&[NodeEnd]) -> R,
+    ) -> R {
         let k = set.coupling;
-        let mut memo = set.positions.borrow_mut();
-        if memo.0 != x {
-            memo.0.clear();
-            memo.0.extend_from_slice(x);
-            memo.1.clear();
+        let mut scratch = set.scratch.borrow_mut();
+        let Scratch {
+            positions_of,
+            positions,
+            ends,
+        } = &mut *scratch;
+        if positions_of.as_slice() != x {
+            positions_of.clear();
+            positions_of.extend_from_slice(x);
+            positions.clear();
             for (l, p) in set.preds.iter().enumerate() {
                 let mut u = p.displacement_m;
                 for (a, ua) in u.iter_mut().enumerate() {
@@ -107,25 +120,25 @@ impl Step<'_> {
                     *ua -= dot(&k.displacement[row..row + k.dofs], x);
                 }
                 let n0 = self.casing.nominal_m[p.node];
-                memo.1.push([n0[0] + u[0], n0[1] + u[1]]);
+                positions.push([n0[0] + u[0], n0[1] + u[1]]);
             }
         }
-        let velocity = |l: usize, p: &NodePrediction| match velocities {
-            Velocities::Frozen(v) => v[l],
-            Velocities::Exact => {
-                let mut v = p.velocity_m_per_s;
-                for (a, va) in v.iter_mut().enumerate() {
-                    let row = (2 * l + a) * k.dofs;
-                    *va -= dot(&k.velocity[row..row + k.dofs], x);
+        ends.clear();
+        for (l, p) in set.preds.iter().enumerate() {
+            let v = match velocities {
+                Velocities::Frozen(v) => v[l],
+                Velocities::Exact => {
+                    let mut v = p.velocity_m_per_s;
+                    for (a, va) in v.iter_mut().enumerate() {
+                        let row = (2 * l + a) * k.dofs;
+                        *va -= dot(&k.velocity[row..row + k.dofs], x);
+                    }
+                    v
                 }
-                v
-            }
-        };
-        set.preds
-            .iter()
-            .enumerate()
-            .map(|(l, p)| (memo.1[l], velocity(l, p)))
-            .collect()
+            };
+            ends.push((positions[l], v));
+        }
+        f(ends)
     }
 
     /// Residual R_l = x_l − F_l(x) of the active set (`preds[l]` belongs to
@@ -140,11 +153,13 @@ impl Step<'_> {
     ) {
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
-        for (l, &(pos, v)) in self.node_ends(set, x, velocities).iter().enumerate() {
-            let c = node_contact_force(&disk, pos, v, kc, friction);
-            r[2 * l] = x[2 * l] - c.force_n[0];
-            r[2 * l + 1] = x[2 * l + 1] - c.force_n[1];
-        }
+        self.with_node_ends(set, x, velocities, |ends| {
+            for (l, &(pos, v)) in ends.iter().enumerate() {
+                let c = node_contact_force(&disk, pos, v, kc, friction);
+                r[2 * l] = x[2 * l] - c.force_n[0];
+                r[2 * l + 1] = x[2 * l + 1] - c.force_n[1];
+            }
+        });
     }
 
     /// ∂R/∂x of [`Self::residual`].
@@ -154,7 +169,8 @@ impl Step<'_> {
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
         let s = &self.rotor.end_sensitivity;
-        for (l, &(pos, v)) in self.node_ends(set, x, Velocities::Exact).iter().enumerate() {
+        let ends = self.with_node_ends(set, x, Velocities::Exact, <[NodeEnd]>::to_vec);
+        for (l, &(pos, v)) in ends.iter().enumerate() {
             let (_, dj) = node_contact_jacobian(&disk, pos, v, kc, friction);
             let (jp, jv) = (dj.d_relative_position, dj.d_relative_velocity);
             // Δp = p_node − p_disk, Δv = v_disk − v_node; the disk moves by
@@ -193,11 +209,11 @@ impl Step<'_> {
     ) -> LowRankJacobian {
         let disk = self.disk(&self.disk_with(pred, sum_forces(x)));
         let (kc, friction) = (self.stator.contact_stiffness_n_per_m, &self.stator.friction);
-        let dyads: Vec<_> = self
-            .node_ends(set, x, velocities)
-            .iter()
-            .map(|&(pos, v)| node_contact_principal_stiffness(&disk, pos, v, kc, friction))
-            .collect();
+        let dyads: Vec<_> = self.with_node_ends(set, x, velocities, |ends| {
+            ends.iter()
+                .map(|&(pos, v)| node_contact_principal_stiffness(&disk, pos, v, kc, friction))
+                .collect()
+        });
         let s = &self.rotor.end_sensitivity;
         LowRankJacobian::new(&dyads, &set.coupling.displacement, [s[0], s[1]])
     }
@@ -218,11 +234,20 @@ struct Coupling {
 
 /// The unknowns of one Newton solve: the active nodes' predictions
 /// (`preds[l]` for the node of x[2l..2l+2]) and their coupling, with the
-/// node positions of the last forces evaluated (forces, positions).
+/// buffers of [`Step::with_node_ends`].
 struct ActiveSet<'a> {
     preds: &'a [NodePrediction],
     coupling: &'a Coupling,
-    positions: RefCell<(Vec<f64>, Vec<[f64; 2]>)>,
+    scratch: RefCell<Scratch>,
+}
+
+/// The node positions of the last forces evaluated, and the buffer of the
+/// node ends handed out.
+#[derive(Default)]
+struct Scratch {
+    positions_of: Vec<f64>,
+    positions: Vec<[f64; 2]>,
+    ends: Vec<NodeEnd>,
 }
 
 impl<'a> ActiveSet<'a> {
@@ -230,7 +255,7 @@ impl<'a> ActiveSet<'a> {
         ActiveSet {
             preds,
             coupling,
-            positions: RefCell::new((Vec::new(), Vec::new())),
+            scratch: RefCell::new(Scratch::default()),
         }
     }
 }
@@ -295,11 +320,12 @@ pub(super) fn run(
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
     let mut cache = StepCache::default();
     let mut before: Contacts = Vec::new(); // the contacts of the step before
+    let mut modal_forces = casing.modal_forces(&contacts); // of `contacts`
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
         rotor.predict(&mut state_r, total_on_disk(&contacts));
-        casing.predict(&mut state_c, &contacts);
+        casing.predict(&mut state_c, &modal_forces);
         let phasor = rotor.phasor(t1);
         let pred = rotor.disk_at(&state_r, phasor);
         let (solved, report, contact) = solve_contacts(
@@ -320,7 +346,8 @@ pub(super) fn run(
         rec.stats.unconverged_steps += usize::from(!report.converged);
         contacts = solved;
         rotor.add_end_force(&mut state_r, total_on_disk(&contacts));
-        casing.add_end_forces(&mut state_c, &contacts);
+        modal_forces = casing.modal_forces(&contacts);
+        casing.add_end_forces(&mut state_c, &modal_forces);
         // The end state: the prediction plus the end force's exact effect.
         let y = step.disk_with(&pred, total_on_disk(&contacts));
         let sample = Sample {
@@ -541,7 +568,9 @@ fn in_contact(
 ///    their values for the start forces;
 /// 2. the exact residual (velocities from the converged forces) must then
 ///    be within the tolerance too; if not, the low-rank iterations go on
-///    with the exact residual;
+///    with the exact residual. While the rim slides, a bound on the
+///    velocities' effect shows it is, without evaluating it
+///    ([`frozen_slip_is_exact`]);
 /// 3. where the low-rank Jacobian does not contract (near sticking, where
 ///    the slip terms it drops matter) the exact Jacobian, from the start.
 fn solve_active_set(
@@ -555,11 +584,9 @@ fn solve_active_set(
 ) -> (SolveReport, Vec<[f64; 2]>) {
     let start = x.clone();
     let set = ActiveSet::new(aligned, coupling);
-    let frozen: Vec<[f64; 2]> = step
-        .node_ends(&set, &start, Velocities::Exact)
-        .iter()
-        .map(|e| e.1)
-        .collect();
+    let frozen: Vec<[f64; 2]> = step.with_node_ends(&set, &start, Velocities::Exact, |ends| {
+        ends.iter().map(|e| e.1).collect()
+    });
     let mut report = SolveReport::default();
     let mut tally = |r: newton::ChordReport| {
         report.iterations += r.iterations;
@@ -579,12 +606,32 @@ fn solve_active_set(
     // The active nodes' end positions at the solution (the last residual
     // evaluation was there, so they come from the memo).
     let positions = |x: &[f64]| -> Vec<[f64; 2]> {
-        step.node_ends(&set, x, Velocities::Frozen(&frozen))
-            .iter()
-            .map(|e| e.0)
-            .collect()
+        step.with_node_ends(&set, x, Velocities::Frozen(&frozen), |ends| {
+            ends.iter().map(|e| e.0).collect()
+        })
     };
-    if tally(low_rank(x, Velocities::Frozen(&frozen))) && tally(low_rank(x, Velocities::Exact)) {
+    let frozen_is_exact = |x: &[f64]| {
+        let sure = frozen_slip_is_exact(step, pred, &set, &frozen, x, &start, force_scale);
+        if cfg!(debug_assertions) && sure {
+            // The bound's claim, checked in test builds: the exact and the
+            // frozen residuals differ by at most 1 % of the tolerance.
+            let (mut exact, mut held) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            step.residual(pred, &set, Velocities::Exact, x, &mut exact);
+            step.residual(pred, &set, Velocities::Frozen(&frozen), x, &mut held);
+            let gap = exact
+                .iter()
+                .zip(&held)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(
+                gap <= 0.01 * newton::tolerance(force_scale),
+                "slip bound broken: {gap}"
+            );
+        }
+        sure
+    };
+    if tally(low_rank(x, Velocities::Frozen(&frozen)))
+        && (frozen_is_exact(x) || tally(low_rank(x, Velocities::Exact)))
+    {
         report.converged = true;
         return (report, positions(x));
     }
@@ -601,6 +648,44 @@ fn solve_active_set(
     report.converged = tally(exact);
     report.exact_fallbacks = 1;
     (report, positions(x))
+}
+
+/// True when the forces `x`, converged with the node velocities frozen at
+/// their values `frozen` for the start forces `start`, are certain to meet
+/// the exact residual to 1 % of the Newton tolerance, so that evaluating it
+/// is not needed.
+///
+/// The velocities enter only through the friction's regularised sign:
+/// node l's force changes by μ N_l |sgn_ε(v_exact) − sgn_ε(v_frozen)| ≤
+/// μ N_l s'(v_min) Δv, where the slip changes by at most
+/// Δv = √2 · max_i Σ_j |∂v_i/∂f_j| · max|x − start| and s' = ε²/(v² + ε²)^{3/2}
+/// is largest at the smallest slip v_min = |v_frozen| − Δv on the way. While
+/// the rim slides (|v| ≈ ωR ≫ ε) the bound is many orders below the
+/// tolerance; near sticking it is not, and the exact residual is evaluated.
+fn frozen_slip_is_exact(
+    step: &Step,
+    pred: &DiskState,
+    set: &ActiveSet,
+    frozen: &[[f64; 2]],
+    x: &[f64],
+    start: &[f64],
+    force_scale: f64,
+) -> bool {
+    let dx = x
+        .iter()
+        .zip(start)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let dv = std::f64::consts::SQRT_2 * step.casing.end_velocity_row_sum_max * dx;
+    let disk = step.disk(&step.disk_with(pred, sum_forces(x)));
+    let (kc, friction) = (step.stator.contact_stiffness_n_per_m, &step.stator.friction);
+    let allowed = 0.01 * newton::tolerance(force_scale);
+    step.with_node_ends(set, x, Velocities::Frozen(frozen), |ends| {
+        ends.iter().all(|&(pos, v)| {
+            let c = node_contact_force(&disk, pos, v, kc, friction);
+            let v_min = (c.slip_m_per_s.abs() - dv).max(0.0);
+            friction.coefficient * c.normal_n * friction.sign_derivative(v_min) * dv <= allowed
+        })
+    })
 }
 
 /// End-of-step positions (node, position) of the candidates when the

@@ -29,7 +29,7 @@
 
 use super::newton::Factorisation;
 use crate::solve::dot::dot;
-use nalgebra::{DMatrix, DVector, Dyn, LU};
+use crate::solve::small_lu::SmallLu;
 
 /// J̃ = I + P Qᵀ C, factorised through the Woodbury identity.
 #[derive(Debug, Clone)]
@@ -39,7 +39,7 @@ pub struct LowRankJacobian {
     /// W = Qᵀ C, n × 2n, row-major.
     w: Vec<f64>,
     /// LU of M = I_n + W P.
-    lu: LU<f64, Dyn, Dyn>,
+    lu: SmallLu,
 }
 
 impl LowRankJacobian {
@@ -73,11 +73,18 @@ impl LowRankJacobian {
                 *v = q[0] * c0[col] + q[1] * c1[col] + disk_q[col % 2];
             }
         }
-        let m = DMatrix::from_fn(n, n, |l, k| {
-            let wl = &w[l * dofs + 2 * k..l * dofs + 2 * k + 2];
-            f64::from(l == k) + wl[0] * p[k][0] + wl[1] * p[k][1]
-        });
-        LowRankJacobian { p, w, lu: m.lu() }
+        let m: Vec<f64> = (0..n * n)
+            .map(|i| {
+                let (l, k) = (i / n, i % n);
+                let wl = &w[l * dofs + 2 * k..l * dofs + 2 * k + 2];
+                f64::from(l == k) + wl[0] * p[k][0] + wl[1] * p[k][1]
+            })
+            .collect();
+        LowRankJacobian {
+            p,
+            w,
+            lu: SmallLu::new(n, m),
+        }
     }
 }
 
@@ -93,8 +100,10 @@ impl Factorisation for LowRankJacobian {
     fn solve_in_place(&self, r: &mut [f64]) -> bool {
         let n = self.p.len();
         let dofs = 2 * n;
-        let mut y = DVector::from_fn(n, |l, _| dot(&self.w[l * dofs..(l + 1) * dofs], r));
-        if !self.lu.solve_mut(&mut y) {
+        let mut y: Vec<f64> = (0..n)
+            .map(|l| dot(&self.w[l * dofs..(l + 1) * dofs], r))
+            .collect();
+        if !self.lu.solve_in_place(&mut y) {
             return false;
         }
         for (l, pl) in self.p.iter().enumerate() {
@@ -108,6 +117,7 @@ impl Factorisation for LowRankJacobian {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::{DMatrix, DVector};
 
     /// The Woodbury solve equals a dense solve of I + P Qᵀ C on a random
     /// well-conditioned example, including a node out of contact.

@@ -16,6 +16,12 @@ pub struct NewtonReport {
 /// switching across the contact boundary (see the caller's handling).
 pub const MAX_ITERATIONS: usize = 40;
 
+/// The convergence tolerance of the solvers for unknowns of size `scale`:
+/// 1e-10·`scale` on the residual or on the update.
+pub fn tolerance(scale: f64) -> f64 {
+    1e-10 * scale
+}
+
 /// Newton for two unknowns with a finite-difference Jacobian and no heap
 /// allocation (the rigid ring's rub force: one call per time step).
 pub fn solve2(
@@ -23,7 +29,7 @@ pub fn solve2(
     scale: f64,
     mut residual: impl FnMut(&[f64; 2]) -> [f64; 2],
 ) -> NewtonReport {
-    let tol = 1e-10 * scale;
+    let tol = tolerance(scale);
     for iteration in 1..=MAX_ITERATIONS {
         let r = residual(x);
         if r[0].abs() <= tol && r[1].abs() <= tol {
@@ -173,7 +179,7 @@ pub fn solve_chord<F: Factorisation>(
     mut factorise: impl FnMut(&[f64]) -> F,
 ) -> ChordReport {
     let n = x.len();
-    let tol = 1e-10 * scale;
+    let tol = tolerance(scale);
     if !cache.matches(key) {
         cache.key = key.to_vec();
         cache.factor = None;
