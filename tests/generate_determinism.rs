@@ -56,9 +56,21 @@ fn one_and_two_threads_give_identical_files() {
         c["scenarios_with_rows"].as_u64().unwrap() + c["scenarios_failed"].as_u64().unwrap(),
         8
     );
-    assert!(
-        m["failures"].as_array().unwrap().len() as u64 >= c["scenarios_failed"].as_u64().unwrap()
+    let failures = m["failures"].as_array().unwrap();
+    assert!(failures.len() as u64 >= c["scenarios_failed"].as_u64().unwrap());
+    // Every failed candidate is listed, in the manifest (streamed from the
+    // shard's failure log) as in the failures table.
+    assert_eq!(
+        failures.len() as u64,
+        c["failed_candidates"].as_u64().unwrap()
     );
+    let table = m["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["path"].as_str().unwrap().starts_with("failures/"))
+        .expect("failures table listed");
+    assert_eq!(table["rows"].as_u64().unwrap(), failures.len() as u64);
     std::fs::remove_dir_all(&d).unwrap();
 }
 

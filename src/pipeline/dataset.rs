@@ -6,27 +6,32 @@
 
 use super::chunks::{ChunkRecord, SlotSummary, chunk_file, chunk_key, chunk_record, chunks_of};
 use super::error::PipelineError;
-use super::failures::{Failure, failure_row, failures_schema};
+use super::failure_log::FailureLog;
+use super::failures::{failure_row, failures_schema};
 use super::footer::footer;
 use super::layout::{Layout, ShardId};
 use super::manifest::{Counts, FileEntry, ShardManifest};
 use super::rows::{FEATURES_SCHEMA_VERSION, features_schema};
-use super::run_scenario::{RunContext, SlotResult, run_slot};
+use super::run_scenario::{RunContext, SlotResult};
+use super::slot_pool::run_chunks;
 use super::table::{Row, TableSchema};
 use super::waveforms::waveforms_schema;
 use crate::io::{
     DatasetWriter, ROW_GROUP_ROWS, read_batches, sha256_file, write_batch, write_text_atomic,
 };
 use arrow_array::RecordBatch;
-use features::FeatureExtractor;
 use generators::{Recipe, Split, shard_indices};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Default scenarios per resumable chunk.
 pub const DEFAULT_CHUNK_SCENARIOS: u64 = 32;
+
+/// Slots in flight or waiting for the rest of their chunk, in chunks: enough
+/// that a slow slot does not stall the pool, few enough that the results
+/// held stay small (see [`run_chunks`]).
+const SLOT_WINDOW_CHUNKS: u64 = 3;
 
 /// What to generate.
 #[derive(Debug, Clone)]
@@ -218,24 +223,6 @@ fn finished_chunk(work: &Path, c: u64, tables: &[&str]) -> Option<ChunkRecord> {
     (n == rec.sha256.len()).then_some(rec)
 }
 
-fn run_chunk(
-    ctx: &RunContext,
-    pool: &rayon::ThreadPool,
-    range: std::ops::Range<u64>,
-    progress: &(dyn Fn(u64) + Sync),
-) -> Vec<SlotResult> {
-    pool.install(|| {
-        range
-            .into_par_iter()
-            .map_init(FeatureExtractor::new, |ex, i| {
-                let r = run_slot(ctx, i, ex);
-                progress(1);
-                r
-            })
-            .collect()
-    })
-}
-
 fn write_chunk(
     work: &Path,
     c: u64,
@@ -325,13 +312,18 @@ fn assemble(
     Ok(files)
 }
 
+/// Writes the shard's failures table and failure log from the chunk records
+/// (read back one chunk at a time, so memory does not grow with the number
+/// of failures); returns their file entries (table, log).
 fn write_failures(
     job: &Job,
     layout: &Layout,
     shard: ShardId,
-    failures: &[Failure],
-) -> Result<FileEntry, PipelineError> {
+    work: &Path,
+    chunks: &[u64],
+) -> Result<(FileEntry, FileEntry), PipelineError> {
     let rel = Layout::failures_rel(shard);
+    let log_rel = Layout::failure_log_rel(shard);
     let schema = failures_schema();
     let meta = footer(
         job.name,
@@ -340,20 +332,38 @@ fn write_failures(
         "failures",
         &shard.tag(),
     );
-    // In row-group-sized parts, so that only one part's rows exist at a time.
     let mut w = DatasetWriter::create(&layout.path(&rel), schema.arrow(), &meta)?;
-    for part in failures.chunks(ROW_GROUP_ROWS) {
-        let rows: Vec<Row> = part.iter().map(failure_row).collect();
+    let mut log = FailureLog::create(&layout.path(&log_rel))?;
+    // Row groups of ROW_GROUP_ROWS rows, as the other tables.
+    let mut rows: Vec<Row> = Vec::with_capacity(ROW_GROUP_ROWS);
+    let mut logged = 0;
+    for &c in chunks {
+        let path = chunk_record(work, c);
+        let rec: ChunkRecord = read_json(&path).ok_or_else(|| {
+            PipelineError::Resume(format!("{}: chunk record unreadable", path.display()))
+        })?;
+        for f in &rec.failures {
+            log.push(f)?;
+            logged += 1;
+            rows.push(failure_row(f));
+            if rows.len() == ROW_GROUP_ROWS {
+                w.write(&schema.batch(&rows)?)?;
+                rows.clear();
+            }
+        }
+    }
+    if !rows.is_empty() {
         w.write(&schema.batch(&rows)?)?;
     }
     let n = w.finish()?;
-    entry(layout, rel, n)
+    log.commit()?;
+    Ok((entry(layout, rel, n)?, entry(layout, log_rel, logged)?))
 }
 
 /// The shard's manifest if it is already complete for this job.
 fn completed_shard(layout: &Layout, job: &Job, shard: ShardId) -> Option<ShardManifest> {
     let m: ShardManifest = read_json(&layout.path(&Layout::shard_manifest_rel(shard)))?;
-    let intact = m.files.iter().all(|f| {
+    let intact = m.files.iter().chain([&m.failure_log]).all(|f| {
         sha256_file(&layout.path(&f.path))
             .map(|(sha, _)| sha == f.sha256)
             .unwrap_or(false)
@@ -389,20 +399,25 @@ pub fn generate(
     let tables = tables(job.recipe, waveforms);
     let names: Vec<&str> = tables.iter().map(|(t, _)| *t).collect();
     let plan = chunks_of(range.clone(), o.chunk_scenarios);
-    let mut records = Vec::with_capacity(plan.len());
+    // Only the counts are kept per chunk: the failures stay in the chunk
+    // records on disk until they are written out.
+    let mut counts = Counts::default();
+    let mut todo = Vec::new();
     for (c, r) in &plan {
-        let rec = match finished_chunk(&work, *c, &names) {
+        match finished_chunk(&work, *c, &names) {
             Some(rec) => {
                 progress(r.end - r.start);
-                rec
+                counts.add_slots(&rec.slots, rec.failures.len());
             }
-            None => {
-                let results = run_chunk(&ctx, &pool, r.clone(), progress);
-                write_chunk(&work, *c, r.clone(), results, &tables)?
-            }
-        };
-        records.push(rec);
+            None => todo.push((*c, r.clone())),
+        }
     }
+    let window = (SLOT_WINDOW_CHUNKS * o.chunk_scenarios) as usize;
+    run_chunks(&ctx, &pool, &todo, window, progress, |c, r, results| {
+        let rec = write_chunk(&work, c, r, results, &tables)?;
+        counts.add_slots(&rec.slots, rec.failures.len());
+        Ok::<(), PipelineError>(())
+    })?;
     let chunk_ids: Vec<u64> = plan.iter().map(|(c, _)| *c).collect();
     let mut files = Vec::new();
     for (t, schema) in &tables {
@@ -410,14 +425,8 @@ pub fn generate(
             job, &layout, o.shard, &work, &chunk_ids, t, schema,
         )?);
     }
-    let mut counts = Counts::default();
-    for r in &records {
-        counts.add_slots(&r.slots, r.failures.len());
-    }
-    // Moved, not copied: the failures are the one part of the run kept in
-    // memory to the end (for the manifest).
-    let failures: Vec<Failure> = records.into_iter().flat_map(|r| r.failures).collect();
-    files.push(write_failures(job, &layout, o.shard, &failures)?);
+    let (failures_table, failure_log) = write_failures(job, &layout, o.shard, &work, &chunk_ids)?;
+    files.push(failures_table);
     let manifest = ShardManifest {
         recipe: job.name.into(),
         recipe_toml: job.recipe_toml.clone(),
@@ -429,7 +438,7 @@ pub fn generate(
         rubgen_version: env!("CARGO_PKG_VERSION").into(),
         files,
         counts,
-        failures,
+        failure_log,
     };
     write_json(
         &layout.path(&Layout::shard_manifest_rel(o.shard)),

@@ -61,6 +61,11 @@ impl Layout {
         format!("failures/failures-{}.parquet", shard.tag())
     }
 
+    /// The shard's failure log (JSON Lines), relative to the root.
+    pub fn failure_log_rel(shard: ShardId) -> String {
+        format!("shards/shard-{}.failures.jsonl", shard.tag())
+    }
+
     /// Shard manifest, relative to the root.
     pub fn shard_manifest_rel(shard: ShardId) -> String {
         format!("shards/shard-{}.json", shard.tag())

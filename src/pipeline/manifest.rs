@@ -5,12 +5,14 @@
 
 use super::chunks::SlotSummary;
 use super::error::PipelineError;
+use super::failure_log::StreamedFailures;
 use super::failures::Failure;
 use super::layout::{Layout, ShardId};
-use crate::io::{sha256_file, write_text_atomic};
+use crate::io::{AtomicFile, sha256_file};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::ops::Range;
+use std::path::Path;
 
 /// One output file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -124,13 +126,17 @@ pub struct ShardManifest {
     pub files: Vec<FileEntry>,
     /// Counts and class balance.
     pub counts: Counts,
-    /// Every failed candidate.
-    pub failures: Vec<Failure>,
+    /// The shard's failed candidates, one JSON object per line (`rows` is
+    /// their number); `manifest.json` lists them all.
+    pub failure_log: FileEntry,
 }
 
-/// The combined `manifest.json`.
+/// The combined `manifest.json`. Read it as `DatasetManifest` (the failures
+/// as a vector); [`finalize`] writes it with the failures streamed from the
+/// shards' logs (`F` = [`StreamedFailures`]), so that they are never all in
+/// memory at once.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct DatasetManifest {
+pub struct DatasetManifest<F = Vec<Failure>> {
     /// Recipe name.
     pub recipe: String,
     /// The recipe as TOML.
@@ -152,13 +158,13 @@ pub struct DatasetManifest {
     /// Every file with its checksum.
     pub files: Vec<FileEntry>,
     /// Every failed candidate.
-    pub failures: Vec<Failure>,
+    pub failures: F,
 }
 
 /// Reads every shard manifest of `layout`, checks that shards 0..N of one
 /// recipe and seed are all there and that every file matches its
 /// checksum, and writes `manifest.json`.
-pub fn finalize(layout: &Layout) -> Result<DatasetManifest, PipelineError> {
+pub fn finalize(layout: &Layout) -> Result<DatasetManifest<StreamedFailures>, PipelineError> {
     let dir = layout.root.join("shards");
     let mut shards: Vec<ShardManifest> = Vec::new();
     let entries = std::fs::read_dir(&dir).map_err(|e| {
@@ -209,9 +215,9 @@ pub fn finalize(layout: &Layout) -> Result<DatasetManifest, PipelineError> {
     shards.sort_by_key(|m| m.shard.index);
     let mut counts = Counts::default();
     let mut files = Vec::new();
-    let mut failures = Vec::new();
+    let mut logs = Vec::new();
     for m in &shards {
-        for f in &m.files {
+        for f in m.files.iter().chain([&m.failure_log]) {
             let (sha, _) = sha256_file(&layout.path(&f.path))?;
             if sha != f.sha256 {
                 return Err(PipelineError::Incomplete(format!(
@@ -222,7 +228,7 @@ pub fn finalize(layout: &Layout) -> Result<DatasetManifest, PipelineError> {
         }
         counts.merge(&m.counts);
         files.extend(m.files.iter().cloned());
-        failures.extend(m.failures.iter().cloned());
+        logs.push(layout.path(&m.failure_log.path));
     }
     files.sort_by(|a, b| a.path.cmp(&b.path));
     let manifest = DatasetManifest {
@@ -236,9 +242,21 @@ pub fn finalize(layout: &Layout) -> Result<DatasetManifest, PipelineError> {
         git_hash: super::footer::git_hash().to_string(),
         counts,
         files,
-        failures,
+        failures: StreamedFailures(logs),
     };
-    let text = serde_json::to_string_pretty(&manifest).map_err(PipelineError::json)?;
-    write_text_atomic(&layout.manifest(), &text)?;
+    write_json_streaming(&layout.manifest(), &manifest)?;
     Ok(manifest)
+}
+
+/// Writes `value` as pretty JSON to `path` atomically, serialised straight
+/// into the file (never as one string in memory).
+fn write_json_streaming<T: Serialize>(path: &Path, value: &T) -> Result<(), PipelineError> {
+    let (atomic, file) = AtomicFile::create(path)?;
+    let mut out = std::io::BufWriter::new(file);
+    serde_json::to_writer_pretty(&mut out, value).map_err(PipelineError::json)?;
+    let file = out
+        .into_inner()
+        .map_err(|e| PipelineError::io(path, e.into_error()))?;
+    file.sync_all().map_err(|e| PipelineError::io(path, e))?;
+    Ok(atomic.commit()?)
 }

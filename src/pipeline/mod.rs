@@ -21,6 +21,7 @@
 pub mod chunks;
 pub mod dataset;
 pub mod error;
+pub mod failure_log;
 pub mod failures;
 pub mod footer;
 pub mod labels;
@@ -32,6 +33,7 @@ pub mod run_scenario;
 pub mod run_summary;
 pub mod scenario_build;
 pub mod severity;
+pub mod slot_pool;
 pub mod split_plan;
 pub mod table;
 pub mod waveforms;
