@@ -145,3 +145,36 @@ fn shards_together_equal_the_unsharded_run() {
     assert!(total_rows > 0);
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// The first 64 slots of `quickstart` with 1 and with 2 threads: identical
+/// manifests (so byte-identical files). The 8 `fixtures` slots above did
+/// not catch a difference here: the previous version's spectral features
+/// of these slots moved in the 16th digit with the thread count (one
+/// feature extractor per rayon split); the generator now gives each worker
+/// thread one extractor for all its slots.
+#[test]
+fn quickstart_slots_do_not_depend_on_the_thread_count() {
+    let d = scratch("threads-quickstart");
+    let recipes = datasets_toml();
+    let manifests: Vec<String> = ["1", "2"]
+        .iter()
+        .map(|threads| {
+            let out = d.join(format!("t{threads}"));
+            rubgen_ok(&[
+                "generate",
+                "quickstart",
+                "--scenarios",
+                "64",
+                "--recipes",
+                recipes.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--threads",
+                threads,
+            ]);
+            std::fs::read_to_string(out.join("manifest.json")).unwrap()
+        })
+        .collect();
+    assert_eq!(manifests[0], manifests[1]);
+    std::fs::remove_dir_all(&d).unwrap();
+}
