@@ -148,10 +148,10 @@ fn shards_together_equal_the_unsharded_run() {
 
 /// The first 64 slots of `quickstart` with 1 and with 2 threads: identical
 /// manifests (so byte-identical files). The 8 `fixtures` slots above did
-/// not catch a difference here: the previous version's spectral features
-/// of these slots moved in the 16th digit with the thread count (one
-/// feature extractor per rayon split); the generator now gives each worker
-/// thread one extractor for all its slots.
+/// not catch a difference here: the spectral features of these slots used
+/// to move in the 16th digit with the thread count, because an extractor's
+/// FFT plans depended on the lengths it had transformed before (see
+/// `features/tests/extractor_history.rs`).
 #[test]
 fn quickstart_slots_do_not_depend_on_the_thread_count() {
     let d = scratch("threads-quickstart");

@@ -326,6 +326,9 @@ pub struct FeatureExtractor {
     complex: FftPlanner<f64>,
     /// Hann coefficients of the last analysis length (reused while it repeats).
     hann: Vec<f64>,
+    /// The analysis shape (revolutions, points per revolution) the planners
+    /// were last used for.
+    planned_for: Option<(usize, usize)>,
 }
 
 impl Default for FeatureExtractor {
@@ -347,6 +350,7 @@ impl FeatureExtractor {
             real: RealFftPlanner::new(),
             complex: FftPlanner::new(),
             hann: Vec::new(),
+            planned_for: None,
         }
     }
 
@@ -381,6 +385,18 @@ impl FeatureExtractor {
         let speed = plan.speed_hz;
         if self.hann.len() != plan.len() {
             self.hann = Window::Hann.coefficients(plan.len());
+        }
+        // RustFFT's planners pick some algorithms by the plans they already
+        // hold, so a length's result could depend, in the last digits, on
+        // the lengths transformed before. Fresh planners for every new
+        // analysis shape (which fixes every transform length) make the
+        // result a function of the input alone, whatever the extractor did
+        // before; repeated shapes still reuse their plans.
+        let shape = (plan.revs, plan.points_per_rev);
+        if self.planned_for != Some(shape) {
+            self.real = RealFftPlanner::new();
+            self.complex = FftPlanner::new();
+            self.planned_for = Some(shape);
         }
         let hann = &self.hann;
         let mut raw: Vec<(String, f64, bool)> = Vec::with_capacity(2 * FEATURES.len());

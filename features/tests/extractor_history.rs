@@ -1,51 +1,50 @@
 //! An extractor's results must not depend on what it computed before: the
-//! dataset generator gives each worker thread one extractor (plan caches)
-//! for all the slots it happens to run, so any dependence on that history
-//! would make datasets depend on the thread count and the scheduling.
-//! Reference: a fresh extractor's values, compared bit for bit.
+//! dataset generator gives each worker thread one extractor for all the
+//! slots it happens to run, so any dependence on that history would make
+//! datasets depend on the thread count and the scheduling.
+//!
+//! Reference: a fresh extractor's values, compared bit for bit, over 60
+//! speeds from 30 to 130 Hz (so 60 different analysis lengths). Before the
+//! extractor renewed its FFT planners per analysis shape, 3 of these 60
+//! differed in the last digits after the earlier ones had been computed.
 
-use features::{AngleReference, FeatureExtractor, FeatureValues};
+use features::{AngleReference, FeatureExtractor};
 use std::f64::consts::PI;
 
-/// A two-tone orbit of `n` samples at 2500 Hz (the generator's output rate).
-fn orbit(n: usize, speed_hz: f64) -> (Vec<f64>, Vec<f64>) {
-    let t = |i: usize| i as f64 / 2500.0;
-    let x = (0..n)
-        .map(|i| (2.0 * PI * speed_hz * t(i)).cos() + 0.2 * (2.0 * PI * 37.3 * t(i) + 0.4).cos())
+const FS_HZ: f64 = 2500.0;
+
+/// One second of a forward orbit with a sub-synchronous and a 2X tone.
+fn orbit(speed_hz: f64) -> (Vec<f64>, Vec<f64>) {
+    let t = |i: usize| i as f64 / FS_HZ;
+    let w = 2.0 * PI * speed_hz;
+    let x = (0..2500)
+        .map(|i| (w * t(i)).cos() + 0.1 * (0.43 * w * t(i)).cos())
         .collect();
-    let y = (0..n)
-        .map(|i| (2.0 * PI * speed_hz * t(i)).sin() + 0.1 * (2.0 * PI * 91.7 * t(i)).sin())
+    let y = (0..2500)
+        .map(|i| (w * t(i)).sin() + 0.05 * (2.0 * w * t(i)).sin())
         .collect();
     (x, y)
 }
 
-fn values(ex: &mut FeatureExtractor, n: usize, speed_hz: f64) -> FeatureValues {
-    let (x, y) = orbit(n, speed_hz);
-    ex.compute(&x, &y, 2500.0, AngleReference::Speed { speed_hz })
-        .expect("a valid orbit")
-}
-
 #[test]
 fn results_do_not_depend_on_earlier_work() {
-    let cases = [(2500, 70.0), (2048, 55.5), (3001, 101.0), (2500, 43.2)];
-    let fresh: Vec<FeatureValues> = cases
-        .iter()
-        .map(|&(n, s)| values(&mut FeatureExtractor::new(), n, s))
-        .collect();
-    // One extractor, the cases in two different orders, twice over.
-    for order in [[0, 1, 2, 3], [3, 2, 1, 0]] {
-        let mut ex = FeatureExtractor::new();
-        for _ in 0..2 {
-            for &k in &order {
-                let (n, s) = cases[k];
-                let v = values(&mut ex, n, s);
-                for ((name, a), (_, b)) in v.entries.iter().zip(&fresh[k].entries) {
-                    assert!(
-                        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
-                        "case {k}, {name}: {a} after earlier work, {b} fresh"
-                    );
-                }
-            }
+    // Speeds spread over 30..130 Hz by the golden ratio (no RNG needed).
+    let speeds = (0..60).map(|i| 30.0 + 100.0 * (f64::from(i) * 0.618_033_988_7).fract());
+    let mut shared = FeatureExtractor::new();
+    for speed_hz in speeds {
+        let (x, y) = orbit(speed_hz);
+        let reference = AngleReference::Speed { speed_hz };
+        let fresh = FeatureExtractor::new()
+            .compute(&x, &y, FS_HZ, reference)
+            .expect("a valid orbit");
+        let reused = shared
+            .compute(&x, &y, FS_HZ, AngleReference::Speed { speed_hz })
+            .expect("a valid orbit");
+        for ((name, a), (_, b)) in reused.entries.iter().zip(&fresh.entries) {
+            assert!(
+                a.to_bits() == b.to_bits(),
+                "{speed_hz} Hz, {name}: {a} after earlier work, {b} fresh"
+            );
         }
     }
 }
