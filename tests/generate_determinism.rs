@@ -3,6 +3,25 @@
 
 mod common_generate;
 use common_generate::*;
+use std::path::Path;
+
+/// `rubgen generate RECIPE` from the shipped recipes into `out` on
+/// `threads` threads, with `extra` arguments.
+fn generate_on_threads(recipe: &str, out: &Path, threads: &str, extra: &[&str]) {
+    let recipes = datasets_toml();
+    let mut args = vec![
+        "generate",
+        recipe,
+        "--recipes",
+        recipes.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--threads",
+        threads,
+    ];
+    args.extend_from_slice(extra);
+    rubgen_ok(&args);
+}
 
 /// `fixtures` (rigid ring and flexible casing, every noise model on) with 1
 /// and with 2 threads: byte-identical files (the manifest lists their
@@ -12,18 +31,8 @@ use common_generate::*;
 fn one_and_two_threads_give_identical_files() {
     let d = scratch("threads");
     let (a, b) = (d.join("t1"), d.join("t2"));
-    let recipes = datasets_toml();
     for (out, threads) in [(&a, "1"), (&b, "2")] {
-        rubgen_ok(&[
-            "generate",
-            "fixtures",
-            "--recipes",
-            recipes.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--threads",
-            threads,
-        ]);
+        generate_on_threads("fixtures", out, threads, &[]);
     }
     let ma = std::fs::read_to_string(a.join("manifest.json")).unwrap();
     let mb = std::fs::read_to_string(b.join("manifest.json")).unwrap();
@@ -155,23 +164,11 @@ fn shards_together_equal_the_unsharded_run() {
 #[test]
 fn quickstart_slots_do_not_depend_on_the_thread_count() {
     let d = scratch("threads-quickstart");
-    let recipes = datasets_toml();
     let manifests: Vec<String> = ["1", "2"]
         .iter()
         .map(|threads| {
             let out = d.join(format!("t{threads}"));
-            rubgen_ok(&[
-                "generate",
-                "quickstart",
-                "--scenarios",
-                "64",
-                "--recipes",
-                recipes.to_str().unwrap(),
-                "--out",
-                out.to_str().unwrap(),
-                "--threads",
-                threads,
-            ]);
+            generate_on_threads("quickstart", &out, threads, &["--scenarios", "64"]);
             std::fs::read_to_string(out.join("manifest.json")).unwrap()
         })
         .collect();
