@@ -60,3 +60,37 @@ fn rigid_ring_takes_the_sampled_contact() {
     assert_eq!(ring.friction.coefficient, p.friction_coefficient);
     assert_eq!(ring.geometry.eccentricity_m, p.eccentricity_m);
 }
+
+/// The clearance belongs to the rotor, the bore to the casing family: a
+/// flexible scenario's casing has the sampled bore whatever the clearance,
+/// and the disk rim is the bore less the clearance, so the gap the solver
+/// sees is the sampled one. Two scenarios that differ only in clearance
+/// therefore share one reduced casing (the cache hands out the same model),
+/// which is what keeps the generator from reducing a casing per candidate.
+#[test]
+fn the_clearance_moves_the_disk_rim_not_the_casing_bore() {
+    let text = "[recipes.d]\ndescription = \"clearances\"\nscenarios = 2\nseed = 3\nmodel = \"flexible\"\n\
+                [recipes.d.contact]\nclearance_m = { dist = \"uniform\", min = 0.006, max = 0.014 }\n";
+    let r = RecipeBook::from_toml_str(text, "inline.toml")
+        .unwrap()
+        .get("d")
+        .unwrap()
+        .clone();
+    let extent = SimExtent::of(&r.output_plan());
+    let sampler = Sampler::new(&r);
+    let (a, b) = (sampler.sample(0), sampler.sample(1));
+    assert_ne!(a.clearance_m, b.clearance_m);
+    let mut reduced = Vec::new();
+    for p in [&a, &b] {
+        let sc = rub_scenario(p, &r, &extent);
+        sc.validate().unwrap();
+        let Stator::FlexibleCasing(c) = &sc.stator else {
+            panic!("flexible expected")
+        };
+        assert_eq!(c.params.inner_radius_m, g::CASING_INNER_RADIUS_M);
+        let rim_m = sc.rotor.disks[0].radius_m;
+        assert!((c.params.inner_radius_m - rim_m - p.clearance_m).abs() < 1e-15);
+        reduced.push(rubgen::model::casing::reduced_casing(&c.params).unwrap());
+    }
+    assert!(std::sync::Arc::ptr_eq(&reduced[0], &reduced[1]));
+}

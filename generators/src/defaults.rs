@@ -44,6 +44,12 @@ pub const SHAFT_DIAMETER_SCALE: f64 = 1.0;
 pub const BEARING_STIFFNESS_N_PER_M: f64 = 1e7;
 /// Bearing damping, N·s/m: paper Table 1.
 pub const BEARING_DAMPING_NS_PER_M: f64 = 1000.0;
+/// Casing bore (inner) radius, m: paper Table 1's 400 mm casing inner
+/// diameter. The disk's rim radius is the bore less the clearance (0.19 m, the
+/// paper's 380 mm disk, at the default 10 mm clearance): a casing family keeps
+/// its bore, and the clearance varies with the rotor, so scenarios that differ
+/// only in clearance share one reduced casing model.
+pub const CASING_INNER_RADIUS_M: f64 = 0.200;
 /// Casing wall thickness, m. Not given by the paper: 5 mm puts the casing's
 /// lowest modes at the paper's reported 550 / 564 Hz (root casing defaults).
 pub const CASING_THICKNESS_M: f64 = 0.005;

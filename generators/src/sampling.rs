@@ -87,10 +87,12 @@ pub enum Slot {
     DiskNoiseFloor,
     /// Casing-sensor noise floor.
     CasingNoiseFloor,
+    /// Casing bore radius.
+    CasingInnerRadius,
 }
 
 /// Number of slots.
-pub const SLOTS: usize = Slot::CasingNoiseFloor as usize + 1;
+pub const SLOTS: usize = Slot::CasingInnerRadius as usize + 1;
 
 /// The probability levels of one candidate, one per slot.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -228,6 +230,7 @@ impl<'r> Sampler<'r> {
             bearing_damping_ns_per_m: ro
                 .bearing_damping_ns_per_m
                 .quantile(u.get(Slot::BearingDamping)),
+            casing_inner_radius_m: ca.inner_radius_m.quantile(u.get(Slot::CasingInnerRadius)),
             casing_thickness_m: ca.thickness_m.quantile(u.get(Slot::CasingThickness)),
             casing_length_m: ca.length_m.quantile(u.get(Slot::CasingLength)),
             casing_boundary_condition: ca

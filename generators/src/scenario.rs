@@ -29,6 +29,8 @@ pub struct ScenarioParams {
     pub bearing_stiffness_n_per_m: f64,
     /// Bearing damping, N·s/m.
     pub bearing_damping_ns_per_m: f64,
+    /// Casing bore (inner) radius, m.
+    pub casing_inner_radius_m: f64,
     /// Casing wall thickness, m.
     pub casing_thickness_m: f64,
     /// Casing length, m.
@@ -70,6 +72,12 @@ impl ScenarioParams {
         } else {
             "eccentric"
         }
+    }
+
+    /// Disk rim radius, m: the casing bore less the clearance (the
+    /// clearance is the rotor's: a casing family keeps its bore).
+    pub fn disk_radius_m(&self) -> f64 {
+        self.casing_inner_radius_m - self.clearance_m
     }
 
     /// Smallest radial gap, m.
@@ -116,6 +124,7 @@ impl Columns for ScenarioParams {
                 "bearing_damping_ns_per_m",
                 self.bearing_damping_ns_per_m,
             ),
+            col(prefix, "casing_inner_radius_m", self.casing_inner_radius_m),
             col(prefix, "casing_thickness_m", self.casing_thickness_m),
             col(prefix, "casing_length_m", self.casing_length_m),
             col(prefix, "casing_damping_ratio", self.casing_damping_ratio),

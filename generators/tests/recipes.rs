@@ -209,11 +209,23 @@ fn reversed_ranges_and_non_finite_values_are_refused() {
 fn non_physical_clearance_and_eccentricity_are_refused() {
     refused(
         append("[recipes.r.contact]\nclearance_m = -0.01"),
-        &["contact.clearance_m", "-0.01", "(0, 0.19)"],
+        &["contact.clearance_m", "-0.01", "(0, 0.1]"],
     );
     refused(
         append("[recipes.r.contact]\nclearance_m = 0.0"),
-        &["contact.clearance_m", "0.0", "(0, 0.19)"],
+        &["contact.clearance_m", "0.0", "(0, 0.1]"],
+    );
+    // The rim radius is the bore less the clearance: against the smallest
+    // sampled bore.
+    refused(
+        append(
+            "[recipes.r.casing]\ninner_radius_m = { dist = \"choice\", values = [0.1, 0.2] }\n[recipes.r.contact]\nclearance_m = 0.06",
+        ),
+        &["contact.clearance_m", "0.06", "(0, 0.05]", "rim radius"],
+    );
+    refused(
+        append("[recipes.r.casing]\ninner_radius_m = 0.02"),
+        &["casing.inner_radius_m", "0.02", "[0.05, 1]"],
     );
     refused(
         append(

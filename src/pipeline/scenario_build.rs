@@ -39,9 +39,12 @@ impl SimExtent {
     }
 }
 
+/// The paper rotor with the sampled disk (its rim radius: the casing bore
+/// less the clearance), shaft scale and bearings.
 fn rotor(p: &ScenarioParams) -> Rotor {
     let mut r = Rotor::paper_default();
     for d in &mut r.disks {
+        d.radius_m = p.disk_radius_m();
         d.mass_kg = p.disk_mass_kg;
         d.diametral_inertia_kgm2 = p.disk_diametral_inertia_kgm2;
         d.polar_inertia_kgm2 = p.disk_polar_inertia_kgm2;
@@ -69,11 +72,13 @@ fn boundary_condition(bc: generators::BoundaryCondition) -> BoundaryCondition {
 }
 
 /// The casing of a flexible scenario: the default mesh and material, the
-/// sampled wall, length, end conditions and damping, and an inner radius of
-/// disk radius + clearance.
-pub fn casing_params(p: &ScenarioParams, disk_radius_m: f64) -> CasingParams {
+/// sampled bore, wall, length, end conditions and damping. The bore does
+/// not depend on the clearance (the disk rim does, [`ScenarioParams::disk_radius_m`]),
+/// so scenarios of one casing family share one reduced model
+/// ([`crate::model::casing::reduced_casing`]).
+pub fn casing_params(p: &ScenarioParams) -> CasingParams {
     CasingParams {
-        inner_radius_m: disk_radius_m + p.clearance_m,
+        inner_radius_m: p.casing_inner_radius_m,
         thickness_m: p.casing_thickness_m,
         length_m: p.casing_length_m,
         bc: boundary_condition(p.casing_boundary_condition),
@@ -90,7 +95,7 @@ pub fn solver_probe_node(recipe: &Recipe) -> usize {
 }
 
 /// The solver scenario of `p` under `recipe`: the paper rotor with the
-/// sampled disk, shaft scale and bearings; the rigid ring (support
+/// sampled disk (rim radius = bore − clearance), shaft scale and bearings; the rigid ring (support
 /// stiffness = the contact stiffness) or the flexible casing; start and
 /// step from the recipe; at least `settle_s` of settling, at most
 /// `max_duration_s`, and an analysis window long enough for the record and
@@ -109,7 +114,7 @@ pub fn rub_scenario(p: &ScenarioParams, recipe: &Recipe, extent: &SimExtent) -> 
             geometry,
         }),
         Model::Flexible => {
-            let params = casing_params(p, disk.radius_m);
+            let params = casing_params(p);
             Stator::FlexibleCasing(FlexibleCasing {
                 solver_cutoff_hz: params.cutoff_hz,
                 params,

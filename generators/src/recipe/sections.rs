@@ -43,6 +43,9 @@ impl Default for RotorSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CasingSpec {
+    /// Bore (inner) radius, m; the disk rim radius is this less the
+    /// clearance, for either model.
+    pub inner_radius_m: Distribution,
     /// Wall thickness, m.
     pub thickness_m: Distribution,
     /// Axial length, m.
@@ -58,6 +61,7 @@ pub struct CasingSpec {
 impl Default for CasingSpec {
     fn default() -> Self {
         CasingSpec {
+            inner_radius_m: Distribution::fixed(d::CASING_INNER_RADIUS_M),
             thickness_m: Distribution::fixed(d::CASING_THICKNESS_M),
             length_m: Distribution::fixed(d::CASING_LENGTH_M),
             boundary_condition: Categorical::Fixed(BoundaryCondition::ClampedFree),

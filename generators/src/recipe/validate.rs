@@ -249,6 +249,12 @@ impl Recipe {
         )?;
         let c = &self.casing;
         dist(
+            "casing.inner_radius_m",
+            &c.inner_radius_m,
+            range(0.05, true, 1.0, true),
+            "the casing mesh and the contact search are made for a bore of the paper's size (0.2 m); beyond 0.05-1 m the model is another machine",
+        )?;
+        dist(
             "casing.thickness_m",
             &c.thickness_m,
             range(0.0, false, 0.05, true),
@@ -284,11 +290,14 @@ impl Recipe {
             )
         })?;
         let k = &self.contact;
+        let smallest_bore_m = c.inner_radius_m.support().0;
         dist(
             "contact.clearance_m",
             &k.clearance_m,
-            range(0.0, false, 0.19, false),
-            "a clearance is positive and smaller than the 0.19 m disk radius",
+            range(0.0, false, 0.5 * smallest_bore_m, true),
+            &format!(
+                "a clearance is positive, and the disk rim radius (casing.inner_radius_m - clearance_m) at least half the smallest bore, {smallest_bore_m} m"
+            ),
         )?;
         dist(
             "contact.eccentricity_m",
