@@ -311,7 +311,7 @@ fn v7_default_rotor_linear_bearing_dissipation() {
 #[test]
 fn v7_jeffcott_flexible_casing_disk_balance() {
     use rubgen::model::casing::CasingParams;
-    use rubgen::solve::rub::{DEFAULT_SEARCH_MARGIN_M, FlexibleCasing};
+    use rubgen::solve::rub::FlexibleCasing;
     let params = CasingParams::default();
     let mut rotor = jeffcott();
     rotor.disks[0].radius_m = params.inner_radius_m - 2e-4;
@@ -331,7 +331,6 @@ fn v7_jeffcott_flexible_casing_disk_balance() {
             friction: Friction::coulomb(0.05),
             geometry: ClearanceGeometry::concentric(),
             probe_node: 16,
-            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
         }),
         integration: Integration {
             dt_s: dt,

@@ -15,8 +15,7 @@ use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
 use rubgen::pipeline::{RunSummary, SpectralPeak};
 use rubgen::solve::rub::{
-    DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, Regime, RubScenario, Stator,
-    WhirlDirection, defaults, simulate,
+    FlexibleCasing, Integration, Regime, RubScenario, Stator, WhirlDirection, defaults, simulate,
 };
 
 fn amplitude_near(peaks: &[SpectralPeak], freq_hz: f64) -> f64 {
@@ -44,7 +43,6 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
             contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
             friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
             geometry: ClearanceGeometry::concentric(),
-            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
         }),
         integration: Integration {
             max_duration_s: 4.0,

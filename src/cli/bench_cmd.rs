@@ -110,6 +110,10 @@ struct Timed {
     factorisations_per_step: f64,
     /// Active-set solves that fell back to the exact Jacobian (flexible casing).
     exact_jacobian_fallbacks: usize,
+    /// Candidate ring nodes per step (flexible casing).
+    contact_candidates_per_step: f64,
+    /// Steps re-solved with a wider contact search margin (flexible casing).
+    search_widenings: usize,
 }
 
 fn timed(sc: &RubScenario) -> anyhow::Result<Timed> {
@@ -125,6 +129,8 @@ fn timed(sc: &RubScenario) -> anyhow::Result<Timed> {
         newton_iterations_per_step: run.stats.newton_iterations as f64 / run.stats.steps as f64,
         factorisations_per_step: run.stats.jacobian_factorisations as f64 / run.stats.steps as f64,
         exact_jacobian_fallbacks: run.stats.exact_jacobian_fallbacks,
+        contact_candidates_per_step: run.stats.contact_candidates as f64 / run.stats.steps as f64,
+        search_widenings: run.stats.search_widenings,
     })
 }
 
@@ -195,14 +201,17 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     println!(
         "  flexible casing (mu {BENCH_FRICTION}): {flex_rate:.2} simulated s per wall s stepping \
          ({:.3} s wall; contact fraction {:.3}, {}, max whirl {:.2} mm; per step {:.2} Newton \
-         iterations, {:.2} Jacobian factorisations, {} exact-Jacobian fallbacks)",
+         iterations, {:.2} Jacobian factorisations, {:.1} candidate nodes, {} exact-Jacobian \
+         fallbacks, {} steps re-solved with a wider search)",
         flex_stepping_s,
         flex.contact_fraction,
         flex.regime,
         1e3 * flex.max_whirl_radius_m,
         flex.newton_iterations_per_step,
         flex.factorisations_per_step,
-        flex.exact_jacobian_fallbacks
+        flex.contact_candidates_per_step,
+        flex.exact_jacobian_fallbacks,
+        flex.search_widenings
     );
     println!(
         "  casing build: reduction {reduction_s:.3} s (cached per process), solver plant {plant_s:.3} s \

@@ -6,8 +6,8 @@ use super::casing_cmd::{CasingArgs, params_from_args};
 use super::rotor_arg::RotorArg;
 use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::solve::rub::{
-    DEFAULT_DT_S, DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, MAX_DURATION_S, RubError,
-    RubScenario, Start, Stator, defaults,
+    DEFAULT_DT_S, FlexibleCasing, Integration, MAX_DURATION_S, RubError, RubScenario, Start,
+    Stator, defaults,
 };
 
 /// Which stator model to rub against.
@@ -190,7 +190,6 @@ impl ScenarioArgs {
                         friction,
                         geometry,
                         probe_node,
-                        search_margin_m: DEFAULT_SEARCH_MARGIN_M,
                     }),
                     clearance,
                 )

@@ -4,9 +4,7 @@
 use crate::contact::{ClearanceGeometry, Friction, RigidRing};
 use crate::model::casing::{BoundaryCondition, CasingParams};
 use crate::model::rotor::{Bearing, Rotor};
-use crate::solve::rub::{
-    DEFAULT_SEARCH_MARGIN_M, FlexibleCasing, Integration, RubScenario, Start, Stator,
-};
+use crate::solve::rub::{FlexibleCasing, Integration, RubScenario, Start, Stator};
 use generators::{Model, OutputPlan, Recipe, ScenarioParams};
 
 /// How many simulation samples the measurement chain reads, and where the
@@ -122,7 +120,6 @@ pub fn rub_scenario(p: &ScenarioParams, recipe: &Recipe, extent: &SimExtent) -> 
                 friction,
                 geometry,
                 probe_node: solver_probe_node(recipe),
-                search_margin_m: DEFAULT_SEARCH_MARGIN_M,
             })
         }
     };

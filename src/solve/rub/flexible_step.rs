@@ -343,6 +343,8 @@ pub(super) fn run(
         rec.stats.newton_iterations += report.iterations;
         rec.stats.jacobian_factorisations += report.factorisations;
         rec.stats.exact_jacobian_fallbacks += report.exact_fallbacks;
+        rec.stats.search_widenings += report.search_widenings;
+        rec.stats.contact_candidates += report.candidates;
         rec.stats.unconverged_steps += usize::from(!report.converged);
         contacts = solved;
         rotor.add_end_force(&mut state_r, total_on_disk(&contacts));
@@ -372,12 +374,31 @@ fn squared_distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     dx * dx + dy * dy
 }
 
-/// Nodes whose undeformed position is within the search margin of the rim.
-fn candidates(step: &Step, y: &DiskState) -> Vec<usize> {
-    let reach = step.disk_radius_m + step.stator.search_margin_m;
+/// Nodes whose undeformed position is within `margin_m` of the rim of a
+/// disk centred at `centre_m`.
+fn candidates(step: &Step, centre_m: [f64; 2], margin_m: f64) -> Vec<usize> {
+    let reach = step.disk_radius_m + margin_m;
     (0..step.casing.nodes)
-        .filter(|&i| squared_distance(step.casing.nominal_m[i], [y[0], y[1]]) < reach * reach)
+        .filter(|&i| squared_distance(step.casing.nominal_m[i], centre_m) < reach * reach)
         .collect()
+}
+
+/// Smallest contact search margin, m. The margin a step needs is bounded
+/// afresh in every step ([`solve_contacts`]); this floor only spares the
+/// re-solve with a wider margin in the step where a contact starts (where
+/// the start forces are zero and so bound nothing). A tenth of a millimetre
+/// is a few times the ring's response to one node's typical rub force.
+const MIN_SEARCH_MARGIN_M: f64 = 1e-4;
+
+/// A bound on how much nearer a ring node can come to the disk centre
+/// under the end-of-step forces `x` (x[2l..2l+2] on node `active[l]`) than
+/// it is in the prediction: the ring's response, |(G·x)_i| ≤ √2 ·
+/// max_i Σ_j |G_ij| · max|x|, plus the disk centre's own move S·Σx.
+fn force_response_bound_m(step: &Step, pred: &DiskState, x: &[f64]) -> f64 {
+    let largest = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let ring = std::f64::consts::SQRT_2 * step.casing.end_displacement_row_sum_max * largest;
+    let y = step.disk_with(pred, sum_forces(x));
+    ring + squared_distance([y[0], y[1]], [pred[0], pred[1]]).sqrt()
 }
 
 /// Newton work of one step's contact solve.
@@ -389,6 +410,10 @@ struct SolveReport {
     /// Active-set solves the low-rank Jacobian did not converge and the
     /// exact one was used.
     exact_fallbacks: usize,
+    /// Re-solves with a wider contact search margin.
+    search_widenings: usize,
+    /// Candidate nodes of the final solve.
+    candidates: usize,
     converged: bool,
 }
 
@@ -434,6 +459,15 @@ fn extrapolate(last: [f64; 2], before: Option<[f64; 2]>) -> [f64; 2] {
 /// Solve the end-of-step contact forces: Newton on the active set, grown
 /// until no other candidate node penetrates. Returns the contacts (force on
 /// the disk per node), the Newton work and the step's contact state.
+///
+/// Only the nodes near the rim are candidates, and the search margin that
+/// makes this exact is checked in every step: a node whose undeformed
+/// position is d from the predicted disk centre is, at the end of the step,
+/// at least d − B from the disk centre, where B bounds its modal
+/// displacement ([`CasingPlant::modal_displacement_bound_m`]) plus its and
+/// the disk's response to the solved forces ([`force_response_bound_m`]).
+/// When B exceeds the margin used, the step is solved again with a margin
+/// of 2B (or with every node).
 fn solve_contacts(
     step: &Step,
     state_c: &ModalState,
@@ -443,26 +477,124 @@ fn solve_contacts(
     force_scale: f64,
     cache: &mut StepCache,
 ) -> (Contacts, SolveReport, ContactState) {
-    let mut nodes = candidates(step, pred);
-    for &(j, _) in previous {
-        if !nodes.contains(&j) {
-            nodes.push(j);
-        }
-    }
     let out = step.casing.outputs(state_c);
+    let modal_bound_m = step.casing.modal_displacement_bound_m(&out);
+    let forces: Vec<f64> = previous
+        .iter()
+        .flat_map(|&(j, f)| extrapolate(f, before.iter().find(|c| c.0 == j).map(|c| c.1)))
+        .collect();
+    let mut margin_m =
+        modal_bound_m + 2.0 * force_response_bound_m(step, pred, &forces) + MIN_SEARCH_MARGIN_M;
+    let start = StepStart {
+        out,
+        pred,
+        previous,
+        forces,
+    };
+    let mut widenings = 0;
+    loop {
+        let mut nodes = candidates(step, [pred[0], pred[1]], margin_m);
+        for &(j, _) in previous {
+            if !nodes.contains(&j) {
+                nodes.push(j);
+            }
+        }
+        let mut solved = solve_on_candidates(step, &start, &nodes, force_scale, cache);
+        let bound_m = modal_bound_m + force_response_bound_m(step, pred, &solved.x);
+        if bound_m <= margin_m || nodes.len() == step.casing.nodes {
+            solved.report.search_widenings = widenings;
+            solved.report.candidates = nodes.len();
+            let y = step.disk_with(pred, sum_forces(&solved.x));
+            let contacts = in_contact(step, &y, &solved.near, &solved.active, &solved.x);
+            let far = nearest_far_nodes(step, &start.out, &y, &solved, bound_m);
+            solved.near.extend(far);
+            let state = contact_state(step, &y, &solved.near, &contacts);
+            if cfg!(debug_assertions) {
+                check_search(step, &start.out, &y, &nodes, &solved, &state);
+            }
+            return (contacts, solved.report, state);
+        }
+        margin_m = 2.0 * bound_m;
+        widenings += 1;
+    }
+}
+
+/// The claims of [`solve_contacts`], checked in test builds against every
+/// ring node's exact end position: no node outside the candidates `nodes`
+/// penetrates the disk at `y`, and the contact state's largest penetration
+/// (the smallest gap) is the whole ring's.
+fn check_search(
+    step: &Step,
+    out: &ModalOutputs,
+    y: &DiskState,
+    nodes: &[usize],
+    solved: &CandidateSolve,
+    state: &ContactState,
+) {
+    let (active, x) = (&solved.active, &solved.x);
+    let centre = [y[0], y[1]];
+    let mut largest_m = f64::NEG_INFINITY;
+    for i in 0..step.casing.nodes {
+        let p = NodePrediction {
+            node: i,
+            displacement_m: step.casing.modal_displacement(out, i),
+            velocity_m_per_s: [f64::NAN; 2],
+        };
+        let d = step.disk_radius_m
+            - squared_distance(step.node_position_with(&p, active, x), centre).sqrt();
+        assert!(
+            nodes.contains(&i) || d < 0.0,
+            "ring node {i} outside the contact search penetrates by {d} m"
+        );
+        largest_m = largest_m.max(d);
+    }
+    assert!(
+        (largest_m - state.penetration_m).abs() <= 1e-12,
+        "contact state penetration {} m, the ring's {largest_m} m",
+        state.penetration_m
+    );
+}
+
+/// What a step's contact solve starts from: the casing's modal outputs
+/// after the prediction, the force-free disk state, the contacts of the
+/// step before and Newton's start forces for their nodes.
+struct StepStart<'a> {
+    out: ModalOutputs,
+    pred: &'a DiskState,
+    previous: &'a [(usize, [f64; 2])],
+    forces: Vec<f64>,
+}
+
+/// The result of an active-set solve over a candidate set.
+struct CandidateSolve {
+    /// The active nodes.
+    active: Vec<usize>,
+    /// Their forces on the disk, x[2l..2l+2] for `active[l]`, N.
+    x: Vec<f64>,
+    /// The candidates' end positions, (node, position).
+    near: Vec<(usize, [f64; 2])>,
+    report: SolveReport,
+}
+
+/// The active-set solve over the candidate `nodes`, from `start`.
+fn solve_on_candidates(
+    step: &Step,
+    start: &StepStart,
+    nodes: &[usize],
+    force_scale: f64,
+    cache: &mut StepCache,
+) -> CandidateSolve {
+    let (out, pred) = (&start.out, start.pred);
     let preds: Vec<NodePrediction> = nodes
         .iter()
         .map(|&i| NodePrediction {
             node: i,
-            displacement_m: step.casing.modal_displacement(&out, i),
+            displacement_m: step.casing.modal_displacement(out, i),
             velocity_m_per_s: [f64::NAN; 2],
         })
         .collect();
-    let mut active: Vec<usize> = previous.iter().map(|c| c.0).collect();
-    let mut x: Vec<f64> = previous
-        .iter()
-        .flat_map(|&(j, f)| extrapolate(f, before.iter().find(|c| c.0 == j).map(|c| c.1)))
-        .collect();
+    let mut active: Vec<usize> = start.previous.iter().map(|c| c.0).collect();
+    let mut x = start.forces.clone();
     let mut report = SolveReport {
         converged: true,
         ..SolveReport::default()
@@ -482,7 +614,7 @@ fn solve_contacts(
     grow(&mut active, &mut x, early);
     for _ in 0..ACTIVE_SET_ROUNDS {
         if !active.is_empty() {
-            let aligned = active_predictions(step, &out, &preds, &active);
+            let aligned = active_predictions(step, out, &preds, &active);
             let coupling = cache.couplings.coupling(step, &active);
             let (r, positions) = solve_active_set(
                 step,
@@ -508,10 +640,45 @@ fn solve_contacts(
         // (the new nodes start at zero force, so `near` stays valid)
         grow(&mut active, &mut x, added);
     }
-    let y = step.disk_with(pred, sum_forces(&x));
-    let contacts = in_contact(step, &y, &near, &active, &x);
-    let state = contact_state(step, &y, &near, &contacts);
-    (contacts, report, state)
+    CandidateSolve {
+        active,
+        x,
+        near,
+        report,
+    }
+}
+
+/// The end positions (node, position) of the nodes outside the candidates
+/// (`solved.near`) that may hold the smallest gap to the disk at `y`: a
+/// node's true distance is within `bound_m` of its undeformed one, so only
+/// nodes undeformed within 2·`bound_m` of the nearest such node can. With them the step's contact
+/// state (the smallest gap when nothing touches) is exact, not the
+/// undeformed ring's.
+fn nearest_far_nodes(
+    step: &Step,
+    out: &ModalOutputs,
+    y: &DiskState,
+    solved: &CandidateSolve,
+    bound_m: f64,
+) -> Vec<(usize, [f64; 2])> {
+    let (near, active, x) = (&solved.near, &solved.active, &solved.x);
+    let centre = [y[0], y[1]];
+    let far: Vec<(usize, f64)> = (0..step.casing.nodes)
+        .filter(|i| !near.iter().any(|n| n.0 == *i))
+        .map(|i| (i, squared_distance(step.casing.nominal_m[i], centre).sqrt()))
+        .collect();
+    let nearest_m = far.iter().map(|f| f.1).fold(f64::INFINITY, f64::min);
+    far.iter()
+        .filter(|f| f.1 <= nearest_m + 2.0 * bound_m)
+        .map(|&(i, _)| {
+            let p = NodePrediction {
+                node: i,
+                displacement_m: step.casing.modal_displacement(out, i),
+                velocity_m_per_s: [f64::NAN; 2],
+            };
+            (i, step.node_position_with(&p, active, x))
+        })
+        .collect()
 }
 
 /// The predictions of the active nodes, in the active set's order, with
@@ -743,8 +910,8 @@ struct ContactState {
 
 /// The contact state for the disk at `y` from the end positions `near` of
 /// the nodes near the rim, (node, position). Nodes not in `near` are taken at
-/// their undeformed positions: they are farther than the search margin from
-/// the rim, so that is their true gap to well within their displacement.
+/// their undeformed positions (the callers include every node that can hold
+/// the smallest gap).
 fn contact_state(
     step: &Step,
     y: &DiskState,
@@ -780,8 +947,8 @@ fn contact_state(
 }
 
 /// [`contact_state`] from the casing's state (modal plus residual
-/// displacement of every node near the rim), for a state the contact solve
-/// has not produced (the start of the run).
+/// displacement of every node), for a state the contact solve has not
+/// produced (the start of the run).
 fn contact_state_of(
     step: &Step,
     state_c: &ModalState,
@@ -790,8 +957,7 @@ fn contact_state_of(
 ) -> ContactState {
     let ring: Vec<(usize, [f64; 2])> = contacts.iter().map(|&(j, f)| (j, [-f[0], -f[1]])).collect();
     let out = step.casing.outputs(state_c);
-    let near: Vec<(usize, [f64; 2])> = candidates(step, y)
-        .into_iter()
+    let near: Vec<(usize, [f64; 2])> = (0..step.casing.nodes)
         .map(|i| {
             let (um, ur) = (
                 step.casing.modal_displacement(&out, i),

@@ -57,14 +57,6 @@ pub enum Stator {
     FlexibleCasing(FlexibleCasing),
 }
 
-/// Default search margin for contact candidates, m: ring nodes whose
-/// undeformed position is farther than this outside the disk rim are not
-/// checked. In the strongest bounded rub states seen (rub force 3× the
-/// unbalance force at 100 Hz) the ring moves by about 3 mm, and a 2 mm margin
-/// then missed contacts (moving the maximum penetration by 0.3 %); 10 mm, the
-/// radial clearance and the breach bound, covers any state short of a breach.
-pub const DEFAULT_SEARCH_MARGIN_M: f64 = 10e-3;
-
 /// The flexible casing as a rub partner.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlexibleCasing {
@@ -81,16 +73,13 @@ pub struct FlexibleCasing {
     /// Casing modes kept as dynamic states below this frequency, Hz (the
     /// rest enter through the residual flexibility).
     pub solver_cutoff_hz: f64,
-    /// Contact search margin, m.
-    pub search_margin_m: f64,
 }
 
 impl FlexibleCasing {
     /// The casing `params` with the default contact stiffness
     /// ([`defaults::CONTACT_STIFFNESS_N_PER_M`]), Coulomb friction `mu`,
     /// the clearance `geometry`, the default probe node (a quarter of the
-    /// ring from node 0), the casing's own solver cut-off and the default
-    /// search margin.
+    /// ring from node 0), and the casing's own solver cut-off.
     pub fn with_defaults(params: CasingParams, mu: f64, geometry: ClearanceGeometry) -> Self {
         FlexibleCasing {
             solver_cutoff_hz: params.cutoff_hz,
@@ -101,7 +90,6 @@ impl FlexibleCasing {
             contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
             friction: Friction::coulomb(mu),
             geometry,
-            search_margin_m: DEFAULT_SEARCH_MARGIN_M,
         }
     }
 }
@@ -202,6 +190,11 @@ pub struct RunStats {
     /// Active-set solves in which the low-rank Jacobian did not contract and
     /// the exact Jacobian was used (flexible casing).
     pub exact_jacobian_fallbacks: usize,
+    /// Steps solved again with a wider contact search margin because the
+    /// verified displacement bound exceeded the first one (flexible casing).
+    pub search_widenings: usize,
+    /// Candidate ring nodes over the run, summed over steps (flexible casing).
+    pub contact_candidates: usize,
     /// Simulated time, s.
     pub simulated_s: f64,
 }
@@ -283,7 +276,6 @@ impl RubScenario {
                     (c.params.circumferential_elements - 1) as f64,
                 )?;
                 check("solver_cutoff_hz", c.solver_cutoff_hz, 1.0, 1e6)?;
-                check("search_margin_m", c.search_margin_m, 0.0, 1.0)?;
             }
         }
         check("breach_penetration_m", self.breach_penetration_m, 0.0, 10.0)
