@@ -378,9 +378,12 @@ fn squared_distance(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// disk centred at `centre_m`.
 fn candidates(step: &Step, centre_m: [f64; 2], margin_m: f64) -> Vec<usize> {
     let reach = step.disk_radius_m + margin_m;
-    (0..step.casing.nodes)
-        .filter(|&i| squared_distance(step.casing.nominal_m[i], centre_m) < reach * reach)
-        .collect()
+    let mut nodes = Vec::with_capacity(step.casing.nodes);
+    nodes.extend(
+        (0..step.casing.nodes)
+            .filter(|&i| squared_distance(step.casing.nominal_m[i], centre_m) < reach * reach),
+    );
+    nodes
 }
 
 /// Smallest contact search margin, m. The margin a step needs is bounded
@@ -649,11 +652,14 @@ fn solve_on_candidates(
 }
 
 /// The end positions (node, position) of the nodes outside the candidates
-/// (`solved.near`) that may hold the smallest gap to the disk at `y`: a
-/// node's true distance is within `bound_m` of its undeformed one, so only
-/// nodes undeformed within 2·`bound_m` of the nearest such node can. With them the step's contact
-/// state (the smallest gap when nothing touches) is exact, not the
-/// undeformed ring's.
+/// (`solved.near`) that may hold the smallest gap to the disk at `y`. A
+/// node's true distance to the disk centre is within `bound_m` of its
+/// undeformed one, so a far node can be the nearest only if its undeformed
+/// distance is below min(nearest candidate's true distance, nearest far
+/// node's undeformed distance + `bound_m`) + `bound_m`. In most steps the
+/// candidates hold the nearest node and this is empty. With these nodes the
+/// step's contact state (the smallest gap when nothing touches) is exact,
+/// not the undeformed ring's.
 fn nearest_far_nodes(
     step: &Step,
     out: &ModalOutputs,
@@ -661,22 +667,35 @@ fn nearest_far_nodes(
     solved: &CandidateSolve,
     bound_m: f64,
 ) -> Vec<(usize, [f64; 2])> {
-    let (near, active, x) = (&solved.near, &solved.active, &solved.x);
     let centre = [y[0], y[1]];
-    let far: Vec<(usize, f64)> = (0..step.casing.nodes)
-        .filter(|i| !near.iter().any(|n| n.0 == *i))
-        .map(|i| (i, squared_distance(step.casing.nominal_m[i], centre).sqrt()))
-        .collect();
-    let nearest_m = far.iter().map(|f| f.1).fold(f64::INFINITY, f64::min);
-    far.iter()
-        .filter(|f| f.1 <= nearest_m + 2.0 * bound_m)
-        .map(|&(i, _)| {
+    let mut is_near = vec![false; step.casing.nodes];
+    for n in &solved.near {
+        is_near[n.0] = true;
+    }
+    let nominal_m = |i: usize| squared_distance(step.casing.nominal_m[i], centre).sqrt();
+    let nearest_candidate_m = solved
+        .near
+        .iter()
+        .map(|n| squared_distance(n.1, centre))
+        .fold(f64::INFINITY, f64::min)
+        .sqrt();
+    let nearest_far_m = (0..step.casing.nodes)
+        .filter(|&i| !is_near[i])
+        .map(nominal_m)
+        .fold(f64::INFINITY, f64::min);
+    let below_m = nearest_candidate_m.min(nearest_far_m + bound_m) + bound_m;
+    if nearest_far_m > below_m {
+        return Vec::new();
+    }
+    (0..step.casing.nodes)
+        .filter(|&i| !is_near[i] && nominal_m(i) <= below_m)
+        .map(|i| {
             let p = NodePrediction {
                 node: i,
                 displacement_m: step.casing.modal_displacement(out, i),
                 velocity_m_per_s: [f64::NAN; 2],
             };
-            (i, step.node_position_with(&p, active, x))
+            (i, step.node_position_with(&p, &solved.active, &solved.x))
         })
         .collect()
 }
