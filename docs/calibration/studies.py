@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Re-runs studies 1 and 3 of docs/calibration.md and prints their tables.
+
+Usage (from the repository root, after `cargo build --release`):
+
+    python3 docs/calibration/studies.py [path/to/rubgen] > tables.md
+
+Each row is one `rubgen simulate --json` run of the flexible casing with its
+defaults; two runs at a time. Standard library only.
+"""
+import json
+import re
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+RUBGEN = sys.argv[1] if len(sys.argv) > 1 else "target/release/rubgen"
+SPEEDS_HZ = [47, 60, 70, 80, 100]
+
+
+def simulate(args):
+    """The run's JSON summary, or {"breach": time} for a casing breach."""
+    p = subprocess.run([RUBGEN, "simulate", *args, "--json"], capture_output=True, text=True)
+    if p.returncode == 0:
+        return json.loads(p.stdout)
+    m = re.search(r"casing breach at t = ([0-9.]+) s", p.stderr)
+    if not m:
+        sys.exit(f"rubgen simulate {' '.join(args)} failed: {p.stderr.strip()}")
+    return {"breach": m.group(1)}
+
+
+def row(key, d):
+    """One table row: the run's key columns, then regime ... rotor peaks."""
+    if "breach" in d:
+        return f"| {key} | casing breach at {d['breach']} s |  |  |  |  |"
+    peaks = " ".join(f"{p['freq_hz']:.1f}:{1e3 * p['amp_m']:.2f}" for p in d["rotor_peaks"][:3])
+    return (
+        f"| {key} | {d['regime']} | {d['contact_fraction']:.2f} | "
+        f"{d['rub_to_unbalance_force_ratio']:.2f} | {d['periodicity_label']} | "
+        f"{d['max_nodes_in_contact']} | {peaks} |"
+    )
+
+
+def runs(contact_stiffness, mu, u, start, speed_hz):
+    return [
+        "--speed-hz", str(speed_hz), "--unbalance-kgm", str(u), "--friction", str(mu),
+        "--contact-stiffness-n-per-m", contact_stiffness, "--start", start, "--duration-s", "4",
+    ]
+
+
+def main():
+    jobs = []
+    for mu in [0.02, 0.05, 0.1]:
+        for u in [0.02, 0.05, 0.1, 0.25]:
+            for s in SPEEDS_HZ:
+                jobs.append(("1", f"{s} | {u:g} | {mu:g}", runs("1e7", mu, u, "rest", s)))
+    for k in ["1e7", "3e6"]:
+        for mu in [0.02, 0.05]:
+            for u in [0.3, 0.4]:
+                for s in SPEEDS_HZ:
+                    jobs.append(("3", f"{k} | {s} | {u:g} | {mu:g}", runs(k, mu, u, "auto", s)))
+    with ThreadPoolExecutor(2) as pool:
+        results = list(pool.map(lambda j: simulate(j[2]), jobs))
+    for study in ["1", "3"]:
+        print(f"Study {study}:")
+        for (s, key, _), d in zip(jobs, results):
+            if s == study:
+                print(row(key, d))
+        print()
+
+
+if __name__ == "__main__":
+    main()
