@@ -8,19 +8,7 @@ use std::path::Path;
 /// `rubgen generate RECIPE` from the shipped recipes into `out` on
 /// `threads` threads, with `extra` arguments.
 fn generate_on_threads(recipe: &str, out: &Path, threads: &str, extra: &[&str]) {
-    let recipes = datasets_toml();
-    let mut args = vec![
-        "generate",
-        recipe,
-        "--recipes",
-        recipes.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--threads",
-        threads,
-    ];
-    args.extend_from_slice(extra);
-    rubgen_ok(&args);
+    generate_on(&datasets_toml(), recipe, out, threads, extra);
 }
 
 /// `fixtures` (rigid ring and flexible casing, every noise model on) with 1

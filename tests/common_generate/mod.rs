@@ -49,7 +49,13 @@ pub fn rubgen_ok(args: &[&str]) {
 /// `rubgen generate RECIPE --recipes FILE --out OUT --threads 2`, which
 /// must succeed.
 pub fn generate_ok(recipes: &Path, recipe: &str, out: &Path) {
-    rubgen_ok(&[
+    generate_on(recipes, recipe, out, "2", &[]);
+}
+
+/// `rubgen generate RECIPE --recipes FILE --out OUT --threads N` with
+/// `extra` arguments, which must succeed.
+pub fn generate_on(recipes: &Path, recipe: &str, out: &Path, threads: &str, extra: &[&str]) {
+    let mut args = vec![
         "generate",
         recipe,
         "--recipes",
@@ -57,8 +63,10 @@ pub fn generate_ok(recipes: &Path, recipe: &str, out: &Path) {
         "--out",
         out.to_str().unwrap(),
         "--threads",
-        "2",
-    ]);
+        threads,
+    ];
+    args.extend_from_slice(extra);
+    rubgen_ok(&args);
 }
 
 /// Every batch of a Parquet file.
