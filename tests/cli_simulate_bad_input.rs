@@ -170,3 +170,27 @@ fn simulate_good_input_writes_the_file() {
     assert_eq!(names, vec![std::ffi::OsString::from("run.parquet")]);
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// `rubgen bench` refuses a bad duration, step or repeat count with exit 2
+/// and a message naming the option, before any run.
+#[test]
+fn bench_bad_input_exits_2() {
+    let cases: [(&[&str], &str); 5] = [
+        (&["--duration-s", "0"], "--duration-s"),
+        (&["--duration-s", "61"], "--duration-s"),
+        (&["--repeats", "0"], "--repeats"),
+        (&["--repeats", "51"], "--repeats"),
+        (&["--dt-s", "0"], "dt_s"),
+    ];
+    for (args, needle) in cases {
+        let mut all = vec!["bench"];
+        all.extend_from_slice(args);
+        let o = rubgen(&all);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(needle),
+            "{args:?}: message {err:?} lacks {needle:?}"
+        );
+    }
+}

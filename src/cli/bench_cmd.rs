@@ -17,8 +17,14 @@
 //! The casing model's construction (reduction, cached per process, and
 //! the solver's modal plant) is timed separately from the stepping.
 //! Release builds only give meaningful figures.
+//!
+//! Each model runs `--repeats` times and the figure is the median rate,
+//! with the slowest and fastest repeat beside it: on a shared 2-core
+//! machine one rigid-ring run (a few tens of ms) varies by up to 2× from
+//! one run to the next, so a single run says little.
 
 use super::BadInput;
+use super::scenario_args::rub_error;
 use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::casing::{CasingParams, reduced_casing};
 use rubgen::model::rotor::Rotor;
@@ -49,9 +55,52 @@ pub struct BenchArgs {
     /// Time step, s.
     #[arg(long, default_value_t = DEFAULT_DT_S, value_name = "S", allow_negative_numbers = true)]
     dt_s: f64,
+    /// Runs per model; the figure is the median rate (1..=50).
+    #[arg(long, default_value_t = 5, value_name = "N")]
+    repeats: usize,
     /// Print the figures as one JSON object.
     #[arg(long)]
     json: bool,
+}
+
+/// The rates (simulated s per wall s) of the repeats of one model, sorted.
+#[derive(Debug, serde::Serialize)]
+struct Rates {
+    median: f64,
+    slowest: f64,
+    fastest: f64,
+}
+
+impl Rates {
+    /// From the per-repeat rates.
+    fn of(mut rates: Vec<f64>) -> Self {
+        rates.sort_by(f64::total_cmp);
+        let n = rates.len();
+        let median = if n % 2 == 1 {
+            rates[n / 2]
+        } else {
+            0.5 * (rates[n / 2 - 1] + rates[n / 2])
+        };
+        Rates {
+            median,
+            slowest: rates[0],
+            fastest: rates[n - 1],
+        }
+    }
+}
+
+/// `repeats` timed runs of `sc`: the last run's figures, and every run's
+/// rate with `overhead_s` (time that is not stepping) taken off its wall
+/// time.
+fn repeated(sc: &RubScenario, repeats: usize, overhead_s: f64) -> anyhow::Result<(Timed, Rates)> {
+    let mut rates = Vec::with_capacity(repeats);
+    let mut last = None;
+    for _ in 0..repeats {
+        let t = timed(sc)?;
+        rates.push(t.simulated_s / (t.wall_s - overhead_s).max(f64::MIN_POSITIVE));
+        last = Some(t);
+    }
+    Ok((last.expect("at least one repeat"), Rates::of(rates)))
 }
 
 fn scenario(stator: Stator, args: &BenchArgs) -> RubScenario {
@@ -104,7 +153,7 @@ struct Timed {
     contact_fraction: f64,
     regime: &'static str,
     max_whirl_radius_m: f64,
-    /// Contact Newton iterations per step (flexible casing).
+    /// Contact Newton iterations per step.
     newton_iterations_per_step: f64,
     /// Contact Jacobian factorisations per step (flexible casing).
     factorisations_per_step: f64,
@@ -140,7 +189,16 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     if !(d.is_finite() && d > 0.0 && d <= 60.0) {
         return Err(BadInput(format!("--duration-s {d}: expected a value in (0, 60]")).into());
     }
-    let ring = timed(&scenario(rigid_ring(), args))?;
+    if !(1..=50).contains(&args.repeats) {
+        return Err(BadInput(format!(
+            "--repeats {}: expected a value in 1..=50",
+            args.repeats
+        ))
+        .into());
+    }
+    let ring_scenario = scenario(rigid_ring(), args);
+    ring_scenario.validate().map_err(rub_error)?;
+    let (ring, ring_rates) = repeated(&ring_scenario, args.repeats, 0.0)?;
     // Casing construction, timed on its own: reduction (cold: the first call
     // in this process), then the solver's modal plant.
     let params = CasingParams::default();
@@ -151,10 +209,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let plant = CasingPlant::new(&reduced, params.cutoff_hz, [0.0, 0.0], args.dt_s)?;
     let plant_s = t1.elapsed().as_secs_f64();
     // simulate() reuses the cached reduction but rebuilds the plant.
-    let flex = timed(&scenario(flexible(&params), args))?;
+    let (flex, flex_rates) = repeated(&scenario(flexible(&params), args), args.repeats, plant_s)?;
     let flex_stepping_s = (flex.wall_s - plant_s).max(f64::MIN_POSITIVE);
-    let ring_rate = ring.simulated_s / ring.wall_s;
-    let flex_rate = flex.simulated_s / flex_stepping_s;
+    let (ring_rate, flex_rate) = (ring_rates.median, flex_rates.median);
     if args.json {
         let v = serde_json::json!({
             "rigid_ring_sim_s_per_wall_s": ring_rate,
@@ -163,7 +220,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "dt_s": args.dt_s,
             "speed_hz": BENCH_SPEED_HZ,
             "threads": 1,
+            "repeats": args.repeats,
             "rigid_ring": {
+                "rates": ring_rates,
                 "run": ring,
                 "ring_stiffness_n_per_m": BENCH_RING_STIFFNESS_N_PER_M,
                 "clearance_m": defaults::RING_CLEARANCE_M,
@@ -171,6 +230,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 "unbalance_kgm": defaults::UNBALANCE_KGM,
             },
             "flexible": {
+                "rates": flex_rates,
                 "run": flex,
                 "stepping_wall_s": flex_stepping_s,
                 "casing_reduction_wall_s": reduction_s,
@@ -186,23 +246,30 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     println!(
-        "rubgen bench: {BENCH_SPEED_HZ} Hz, dt = {} s, {} s simulated per model, one thread",
-        args.dt_s, args.duration_s
+        "rubgen bench: {BENCH_SPEED_HZ} Hz, dt = {} s, {} s simulated per run, one thread, \
+         median of {} runs per model (slowest-fastest in brackets)",
+        args.dt_s, args.duration_s, args.repeats
     );
     println!(
         "  rigid ring (k {:.0e} N/m, mu {BENCH_FRICTION}): {ring_rate:.1} simulated s per wall s \
-         ({:.3} s wall; contact fraction {:.3}, {}, max whirl {:.2} mm)",
+         [{:.1}-{:.1}] ({:.3} s wall; contact fraction {:.3}, {}, max whirl {:.2} mm; {:.2} Newton \
+         iterations per step)",
         BENCH_RING_STIFFNESS_N_PER_M,
+        ring_rates.slowest,
+        ring_rates.fastest,
         ring.wall_s,
         ring.contact_fraction,
         ring.regime,
-        1e3 * ring.max_whirl_radius_m
+        1e3 * ring.max_whirl_radius_m,
+        ring.newton_iterations_per_step
     );
     println!(
         "  flexible casing (mu {BENCH_FRICTION}): {flex_rate:.2} simulated s per wall s stepping \
-         ({:.3} s wall; contact fraction {:.3}, {}, max whirl {:.2} mm; per step {:.2} Newton \
+         [{:.2}-{:.2}] ({:.3} s wall; contact fraction {:.3}, {}, max whirl {:.2} mm; per step {:.2} Newton \
          iterations, {:.2} Jacobian factorisations, {:.1} candidate nodes, {} exact-Jacobian \
          fallbacks, {} steps re-solved with a wider search)",
+        flex_rates.slowest,
+        flex_rates.fastest,
         flex_stepping_s,
         flex.contact_fraction,
         flex.regime,

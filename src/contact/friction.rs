@@ -44,6 +44,18 @@ impl Friction {
         v_rel_m_per_s / (v_rel_m_per_s * v_rel_m_per_s + eps * eps).sqrt()
     }
 
+    /// [`Self::sign`] and [`Self::sign_derivative`] together (one square
+    /// root).
+    pub fn sign_and_derivative(&self, v_rel_m_per_s: f64) -> (f64, f64) {
+        let eps = self.regularisation_m_per_s;
+        if eps <= 0.0 {
+            return (self.sign(v_rel_m_per_s), 0.0);
+        }
+        let q = v_rel_m_per_s * v_rel_m_per_s + eps * eps;
+        let root = q.sqrt();
+        (v_rel_m_per_s / root, eps * eps / (q * root))
+    }
+
     /// d sgn_ε / dv = ε² / (v² + ε²)^{3/2} (0 for the unregularised sign).
     pub fn sign_derivative(&self, v_rel_m_per_s: f64) -> f64 {
         let eps = self.regularisation_m_per_s;

@@ -30,7 +30,7 @@ pub use multi_node::{
     DiskKinematics, NodeContact, NodeContactJacobian, node_contact_force, node_contact_jacobian,
     node_contact_principal_stiffness,
 };
-pub use rigid_ring::RigidRing;
+pub use rigid_ring::{RigidRing, RingContactJacobian};
 
 /// A 2-vector (x, y) in m, m/s or N.
 pub type Vec2 = [f64; 2];

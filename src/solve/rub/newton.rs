@@ -1,5 +1,5 @@
-//! Small Newton solvers (two unknowns with a finite-difference Jacobian, or
-//! any size with an analytic Jacobian reused while it contracts) for the
+//! Small Newton solvers (two unknowns, or any size with a Jacobian reused
+//! while it contracts) for the
 //! implicit contact forces of one time step (a handful of unknowns).
 
 /// Outcome of a Newton solve.
@@ -22,37 +22,27 @@ pub fn tolerance(scale: f64) -> f64 {
     1e-10 * scale
 }
 
-/// Newton for two unknowns with a finite-difference Jacobian and no heap
-/// allocation (the rigid ring's rub force: one call per time step).
+/// Newton for two unknowns with an analytic Jacobian and no heap allocation
+/// (the rigid ring's rub force: one call per time step). `residual` returns
+/// R(x) and ∂R/∂x (row-major: `j[a][b]` = ∂R_a/∂x_b).
 pub fn solve2(
     x: &mut [f64; 2],
     scale: f64,
-    mut residual: impl FnMut(&[f64; 2]) -> [f64; 2],
+    mut residual: impl FnMut(&[f64; 2]) -> ([f64; 2], [[f64; 2]; 2]),
 ) -> NewtonReport {
     let tol = tolerance(scale);
+    let report = |iterations, converged| NewtonReport {
+        iterations,
+        converged,
+    };
     for iteration in 1..=MAX_ITERATIONS {
-        let r = residual(x);
+        let (r, j) = residual(x);
         if r[0].abs() <= tol && r[1].abs() <= tol {
-            return NewtonReport {
-                iterations: iteration,
-                converged: true,
-            };
-        }
-        let mut j = [[0.0; 2]; 2];
-        for c in 0..2 {
-            let mut probe = *x;
-            let h = 1e-7 * (x[c].abs() + scale);
-            probe[c] += h;
-            let rp = residual(&probe);
-            j[0][c] = (rp[0] - r[0]) / h;
-            j[1][c] = (rp[1] - r[1]) / h;
+            return report(iteration, true);
         }
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         if det == 0.0 || !det.is_finite() {
-            return NewtonReport {
-                iterations: iteration,
-                converged: false,
-            };
+            return report(iteration, false);
         }
         let dx = [
             (-r[0] * j[1][1] + r[1] * j[0][1]) / det,
@@ -61,16 +51,10 @@ pub fn solve2(
         x[0] += dx[0];
         x[1] += dx[1];
         if dx[0].abs() <= tol && dx[1].abs() <= tol {
-            return NewtonReport {
-                iterations: iteration,
-                converged: true,
-            };
+            return report(iteration, true);
         }
     }
-    NewtonReport {
-        iterations: MAX_ITERATIONS,
-        converged: false,
-    }
+    report(MAX_ITERATIONS, false)
 }
 
 /// The reuse rate of the exact dense Jacobian ([`Factorisation::REUSE_RATE`]):
@@ -246,8 +230,13 @@ mod tests {
     #[test]
     fn two_unknown_solver_matches() {
         let mut x = [1.0, 1.0];
-        let rep = solve2(&mut x, 1.0, |v| [v[0] * v[0] - 2.0, v[1] - v[0].powi(3)]);
-        assert!(rep.converged, "{rep:?}");
+        let rep = solve2(&mut x, 1.0, |v| {
+            (
+                [v[0] * v[0] - 2.0, v[1] - v[0].powi(3)],
+                [[2.0 * v[0], 0.0], [-3.0 * v[0] * v[0], 1.0]],
+            )
+        });
+        assert!(rep.converged && rep.iterations < 10, "{rep:?}");
         assert!((x[0] - 2f64.sqrt()).abs() < 1e-9 && (x[1] - 2.0 * 2f64.sqrt()).abs() < 1e-8);
     }
 

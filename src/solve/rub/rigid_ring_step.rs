@@ -5,7 +5,7 @@ use super::recorder::Recorder;
 use super::rotor_plant::DiskState;
 use super::{RubError, RubRun, RubScenario, Sample, newton};
 use crate::contact::RigidRing;
-use crate::contact::rigid_ring::RingContact;
+use crate::contact::rigid_ring::{RingContact, RingContactJacobian};
 use crate::solve::propagator::ModalState;
 
 /// The ring and its centre (computed once per run).
@@ -17,6 +17,39 @@ struct Ring<'a> {
 fn ring_force(ring: &Ring, y: &DiskState, spin: f64, radius: f64) -> RingContact {
     ring.law
         .force_about(ring.centre_m, [y[0], y[1]], [y[2], y[3]], spin, radius)
+}
+
+/// The residual R(x) = x − F(y(x)) of the end-of-step force x and its
+/// Jacobian I − ∂F/∂p·S_p − ∂F/∂v·S_v, where y = pred + S x is the disk
+/// state the force x leaves at the end of the step (S: rows 0–1 position,
+/// 2–3 velocity).
+fn residual(
+    ring: &Ring,
+    pred: &DiskState,
+    s: &[[f64; 2]; 4],
+    x: &[f64; 2],
+    spin: f64,
+    radius: f64,
+) -> ([f64; 2], [[f64; 2]; 2]) {
+    let y = with_force(pred, s, x);
+    let (
+        c,
+        RingContactJacobian {
+            d_position: jp,
+            d_velocity: jv,
+        },
+    ) = ring
+        .law
+        .force_and_jacobian_about(ring.centre_m, [y[0], y[1]], [y[2], y[3]], spin, radius);
+    let mut j = [[0.0; 2]; 2];
+    for (a, row) in j.iter_mut().enumerate() {
+        for (b, v) in row.iter_mut().enumerate() {
+            let dfdx =
+                jp[a][0] * s[0][b] + jp[a][1] * s[1][b] + jv[a][0] * s[2][b] + jv[a][1] * s[3][b];
+            *v = f64::from(a == b) - dfdx;
+        }
+    }
+    ([x[0] - c.force_n[0], x[1] - c.force_n[1]], j)
 }
 
 /// Disk state at the end of the step for end force `f`.
@@ -68,16 +101,12 @@ pub(super) fn run(
         } else {
             contact.force_n
         };
+        let s = &plant.end_sensitivity;
         let report = newton::solve2(&mut f, force_scale, |x| {
-            let c = ring_force(
-                ring,
-                &with_force(&pred, &plant.end_sensitivity, x),
-                spin,
-                disk_radius_m,
-            );
-            [x[0] - c.force_n[0], x[1] - c.force_n[1]]
+            residual(ring, &pred, s, x, spin, disk_radius_m)
         });
         rec.stats.max_newton_iterations = rec.stats.max_newton_iterations.max(report.iterations);
+        rec.stats.newton_iterations += report.iterations;
         rec.stats.unconverged_steps += usize::from(!report.converged);
         let y = with_force(&pred, &plant.end_sensitivity, &f);
         before = contact;
