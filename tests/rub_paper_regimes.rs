@@ -1,21 +1,31 @@
-//! V9 (DESIGN.md section 3), the rows the current model reproduces.
+//! V9 (DESIGN.md section 3): the rows of the paper's concentric regime
+//! sequence (Liu, Lu & Feng 2026, section 3.2) that the model reproduces,
+//! each asserted on the part it reproduces. Default rotor, default flexible
+//! casing (10 x 64 shell), the provisional rub defaults (k_c = 1e7 N/m,
+//! μ = 0.02, 0.25 kg·m; `src/solve/rub/defaults.rs`).
 //!
-//! Paper (Liu, Lu & Feng 2026, section 3.2.1, Figure 9): at 47 Hz, concentric,
-//! a weak continuous (full annular) rub; the rotor response is 1X-dominated
-//! and nearly sinusoidal, while the casing (stator node) spectrum shows 2X,
-//! 3X and 4X components that exceed its 1X component.
+//! | speed | paper | here |
+//! |---|---|---|
+//! | 30 Hz (0.62 of the 48.1 Hz first critical) | no rub well below the critical speed | asserted: no contact, 1X only |
+//! | 47 Hz | weak continuous rub, 1X-dominated rotor, casing 2X–4X above 1X (Fig. 9) | asserted whole |
+//! | 70 Hz | intermittent rub, asynchronous 78.7 Hz (Fig. 10) | not reproduced: continuous contact, 1X + weak 160 Hz |
+//! | 80 Hz | continuous contact, orbit close to the clearance circle (Fig. 11); rub force comparable to unbalance, off-synchronous 82.4 Hz | contact and orbit asserted; rub force 2.4× unbalance, no 82.4 Hz component |
+//! | 100 Hz | rub force above the unbalance force (Fig. 12), dominant peak 80.7 Hz below 1X | force ratio asserted; our rotor stays 1X-dominated |
 //!
-//! The other rows of V9 (70, 80, 100 Hz), V10 (eccentric) and V11 (rigid ring
-//! at 70 Hz) are not reproduced by the provisional defaults; what the model
-//! gives there is recorded in docs/calibration.md and the solver issue's
-//! closing note, not asserted here.
+//! At 80 and 100 Hz the linear orbit (9.3 and 7.6 mm) clears the 10 mm gap
+//! and a rubbing branch coexists with the contact-free one
+//! (docs/calibration.md, finding 5): the paper's figures are on the rubbing
+//! branch, which a start from rest reaches. What the model gives on the rows
+//! it does not reproduce, and V10/V11, is in docs/calibration.md and the
+//! solver issue's closing notes, not asserted here.
 
 use rubgen::contact::{ClearanceGeometry, Friction};
 use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
 use rubgen::pipeline::{RunSummary, SpectralPeak};
 use rubgen::solve::rub::{
-    FlexibleCasing, Integration, Regime, RubScenario, Stator, WhirlDirection, defaults, simulate,
+    FlexibleCasing, Integration, Regime, RubScenario, Start, Stator, WhirlDirection, defaults,
+    simulate,
 };
 
 fn amplitude_near(peaks: &[SpectralPeak], freq_hz: f64) -> f64 {
@@ -26,11 +36,10 @@ fn amplitude_near(peaks: &[SpectralPeak], freq_hz: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-#[test]
-fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
-    let speed_hz = 47.0;
+/// The default concentric flexible-casing scenario at `speed_hz`.
+fn concentric(speed_hz: f64, start: Start) -> RubScenario {
     let params = CasingParams::default();
-    let scenario = RubScenario {
+    RubScenario {
         rotor: Rotor::paper_default(),
         disk_node: 0,
         speed_hz,
@@ -46,12 +55,75 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
         }),
         integration: Integration {
             max_duration_s: 4.0,
+            start,
             ..Integration::default()
         },
         breach_penetration_m: 0.010,
-    };
-    let run = simulate(&scenario).unwrap();
-    let s = RunSummary::of(&run, scenario.integration.dt_s);
+    }
+}
+
+/// Run `scenario` and summarise its steady-state window.
+fn summary(scenario: &RubScenario) -> RunSummary {
+    let run = simulate(scenario).unwrap();
+    RunSummary::of(&run, scenario.integration.dt_s)
+}
+
+/// Paper section 3.2: below the first critical speed the orbit stays well
+/// inside the 10 mm clearance (ours: 3.8 mm linear orbit at 30 Hz): no
+/// contact at all, and a purely synchronous rotor response.
+#[test]
+fn v9_30_hz_no_rub_well_below_the_critical_speed() {
+    let s = summary(&concentric(30.0, Start::Auto));
+    let t = &s.truth;
+    assert_eq!(t.regime, Regime::NoRub, "{t:?}");
+    assert_eq!(t.contact_fraction, 0.0);
+    assert!(t.max_whirl_radius_m < 0.5 * 0.010, "{t:?}");
+    let rotor_1x = amplitude_near(&s.rotor_peaks, 30.0);
+    assert!(
+        s.rotor_peaks.iter().all(|p| p.amp_m <= rotor_1x),
+        "{:?}",
+        s.rotor_peaks
+    );
+}
+
+/// Paper section 3.2.3 (Figure 11): at 80 Hz "the system enters a
+/// continuous-contact regime", the orbit close to the clearance circle and
+/// the rub force comparable to the unbalance force. Ours, on the rubbing
+/// branch: contact in every sample of the window and the orbit just beyond
+/// the clearance circle (within 5 mm of it: the casing gives way). Not
+/// reproduced, so not asserted: the off-synchronous 82.4 Hz component of
+/// the rotor spectrum (ours is 1X with harmonics below 0.1 %), and our rub
+/// force is 2.4 times the unbalance force, more than "comparable".
+#[test]
+fn v9_80_hz_continuous_contact() {
+    let s = summary(&concentric(80.0, Start::Rest));
+    let t = &s.truth;
+    assert_eq!(t.contact_fraction, 1.0, "{t:?}");
+    assert!(
+        t.mean_whirl_radius_m > 0.010 && t.mean_whirl_radius_m < 0.015,
+        "{t:?}"
+    );
+}
+
+/// Paper section 3.2.4 (Figure 12): at 100 Hz "the rubbing force becomes
+/// larger than the unbalance force", a strong-rubbing regime. Ours, on the
+/// rubbing branch: rub-dominated, continuous, forward. Not reproduced: the
+/// paper's dominant rotor component at 80.7 Hz below 1X (ours stays
+/// 1X-dominated; docs/calibration.md, finding 3).
+#[test]
+fn v9_100_hz_rub_force_above_the_unbalance_force() {
+    let s = summary(&concentric(100.0, Start::Rest));
+    let t = &s.truth;
+    assert_eq!(t.regime, Regime::RubDominated, "{t:?}");
+    assert!(t.rub_to_unbalance_force_ratio > 1.0, "{t:?}");
+    assert_eq!(t.contact_fraction, 1.0, "{t:?}");
+    assert_eq!(t.whirl_direction, WhirlDirection::Forward);
+}
+
+#[test]
+fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
+    let speed_hz = 47.0;
+    let s = summary(&concentric(speed_hz, Start::Auto));
     let t = &s.truth;
     // Continuous contact, unbalance still dominant (paper: "much smaller";
     // ours is below 1, which is all the regime definition needs).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Re-runs studies 1 and 3 of docs/calibration.md and prints their tables.
+"""Re-runs studies 1-4 of docs/calibration.md and prints their tables.
 
 Usage (from the repository root, after `cargo build --release`):
 
@@ -29,11 +29,12 @@ def simulate(args):
     return {"breach": m.group(1)}
 
 
-def row(key, d):
-    """One table row: the run's key columns, then regime ... rotor peaks."""
+def row(key, d, peaks=3):
+    """One table row: the run's key columns, then regime ... the `peaks`
+    largest rotor peaks."""
     if "breach" in d:
         return f"| {key} | casing breach at {d['breach']} s |  |  |  |  |"
-    peaks = " ".join(f"{p['freq_hz']:.1f}:{1e3 * p['amp_m']:.2f}" for p in d["rotor_peaks"][:3])
+    peaks = " ".join(f"{p['freq_hz']:.1f}:{1e3 * p['amp_m']:.2f}" for p in d["rotor_peaks"][:peaks])
     return (
         f"| {key} | {d['regime']} | {d['contact_fraction']:.2f} | "
         f"{d['rub_to_unbalance_force_ratio']:.2f} | {d['periodicity_label']} | "
@@ -41,10 +42,11 @@ def row(key, d):
     )
 
 
-def runs(contact_stiffness, mu, u, start, speed_hz):
+def runs(contact_stiffness, mu, u, start, speed_hz, eccentricity_m=0.0):
     return [
         "--speed-hz", str(speed_hz), "--unbalance-kgm", str(u), "--friction", str(mu),
         "--contact-stiffness-n-per-m", contact_stiffness, "--start", start, "--duration-s", "4",
+        "--eccentricity-m", str(eccentricity_m),
     ]
 
 
@@ -54,18 +56,27 @@ def main():
         for u in [0.02, 0.05, 0.1, 0.25]:
             for s in SPEEDS_HZ:
                 jobs.append(("1", f"{s} | {u:g} | {mu:g}", runs("1e7", mu, u, "rest", s)))
+    for k in ["1e6", "2e6"]:
+        for mu in [0.02, 0.05, 0.1]:
+            for u in [0.1, 0.25]:
+                for s in SPEEDS_HZ:
+                    jobs.append(("2", f"{k} | {s} | {u:g} | {mu:g}", runs(k, mu, u, "linear", s)))
     for k in ["1e7", "3e6"]:
         for mu in [0.02, 0.05]:
             for u in [0.3, 0.4]:
                 for s in SPEEDS_HZ:
                     jobs.append(("3", f"{k} | {s} | {u:g} | {mu:g}", runs(k, mu, u, "auto", s)))
+    for start in ["auto", "rest"]:
+        for s in [55, 65, 75, 90]:
+            key = f"{s} | {start}"
+            jobs.append(("4", key, runs("1e7", 0.02, 0.25, start, s, eccentricity_m=0.005)))
     with ThreadPoolExecutor(2) as pool:
         results = list(pool.map(lambda j: simulate(j[2]), jobs))
-    for study in ["1", "3"]:
+    for study in ["1", "2", "3", "4"]:
         print(f"Study {study}:")
         for (s, key, _), d in zip(jobs, results):
             if s == study:
-                print(row(key, d))
+                print(row(key, d, peaks=5 if study == "4" else 3))
         print()
 
 
