@@ -42,7 +42,7 @@ fn refused(dir: &Path, out: &Path, args: &[&str], needle: &str) {
 fn simulate_bad_input_exits_2_and_writes_nothing() {
     let d = tmp_dir("bad");
     let out = d.join("run.parquet");
-    let cases: [(&[&str], &str); 12] = [
+    let cases: [(&[&str], &str); 14] = [
         (&["--speed-hz", "-5"], "speed_hz"),
         (&["--speed-hz", "0"], "speed_hz"),
         (&["--speed-hz", "nan"], "speed_hz"),
@@ -82,6 +82,14 @@ fn simulate_bad_input_exits_2_and_writes_nothing() {
         (&["--speed-hz", "70", "--duration-s", "601"], "--duration-s"),
         (&["--speed-hz", "70", "--duration-s", "inf"], "--duration-s"),
         (&["--speed-hz", "70", "--dt-s", "0"], "dt_s"),
+        (
+            &["--speed-hz", "70", "--breach-penetration-m", "-0.01"],
+            "breach_penetration_m",
+        ),
+        (
+            &["--speed-hz", "70", "--breach-penetration-m", "inf"],
+            "breach_penetration_m",
+        ),
     ];
     for (args, needle) in cases {
         refused(&d, &out, args, needle);

@@ -1,6 +1,7 @@
-//! V9 (DESIGN.md section 3): the rows of the paper's concentric regime
-//! sequence (Liu, Lu & Feng 2026, section 3.2) that the model reproduces,
-//! each asserted on the part it reproduces. Default rotor, default flexible
+//! V9 and V11 (DESIGN.md section 3): the rows of the paper's concentric
+//! regime sequence (Liu, Lu & Feng 2026, section 3.2) that the model
+//! reproduces, each asserted on the part it reproduces, and the rigid-ring
+//! comparison of section 3.5 (last test). Default rotor, default flexible
 //! casing (10 x 64 shell), the provisional rub defaults (k_c = 1e7 N/m,
 //! μ = 0.02, 0.25 kg·m; `src/solve/rub/defaults.rs`).
 //!
@@ -16,10 +17,10 @@
 //! and a rubbing branch coexists with the contact-free one
 //! (docs/calibration.md, finding 5): the paper's figures are on the rubbing
 //! branch, which a start from rest reaches. What the model gives on the rows
-//! it does not reproduce, and V10/V11, is in docs/calibration.md and the
+//! it does not reproduce, and V10, is in docs/calibration.md and the
 //! solver issue's closing notes, not asserted here.
 
-use rubgen::contact::{ClearanceGeometry, Friction};
+use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
 use rubgen::pipeline::{RunSummary, SpectralPeak};
@@ -155,4 +156,76 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
             s.casing_peaks
         );
     }
+}
+
+/// V11, paper section 3.5 (Figure 27): the rigid ring (massless, on an
+/// elastic support of 1e7 N/m, r0 = 10 mm) at 70 Hz "exhibit[s]
+/// non-synchronous whirl trajectories and corresponding harmonic frequency
+/// components". Ours, with the paper's ring and the default rotor,
+/// unbalance and μ = 0.02, settles after about 20 s into a forward
+/// quasi-periodic whirl: 1X plus a self-excited component at 81.0 Hz of
+/// 60 % of 1X (in the 76–83 Hz band of the paper's asynchronous peaks,
+/// the first mode stiffened by the contact, DESIGN.md section 3) and its
+/// combination 2X + f_a; the disk leaves and meets the ring about twice
+/// per revolution (contact fraction 0.94). Both starts reach the same
+/// state (docs/calibration.md, finding 6).
+///
+/// Two departures from the paper, both stated: μ = 0.1 (the paper's)
+/// whips into diverging backward whirl, as does any μ ≥ 0.03, while
+/// μ = 0.01 stays synchronous; and the orbit reaches 39 mm, deflecting the
+/// ring's support by 29 mm, so the breach bound (by default the clearance)
+/// is raised to 50 mm — the paper's ring is a spring with nothing behind it.
+#[test]
+fn v11_rigid_ring_70_hz_non_synchronous_whirl() {
+    let rotor = Rotor::paper_default();
+    let scenario = RubScenario {
+        disk_node: rotor.disks[0].node,
+        rotor,
+        speed_hz: 70.0,
+        unbalance_kgm: defaults::UNBALANCE_KGM,
+        unbalance_phase_rad: 0.0,
+        stator: Stator::RigidRing(RigidRing {
+            stiffness_n_per_m: defaults::RING_STIFFNESS_N_PER_M,
+            clearance_m: defaults::RING_CLEARANCE_M,
+            friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
+            geometry: ClearanceGeometry::concentric(),
+        }),
+        integration: Integration {
+            // The self-excited component grows for about 20 s (3.2 mm at
+            // 3 s, 9.4 mm at 12 s, 14.5 mm from 24 s on); a quasi-periodic
+            // run never meets the steady-state test, so it runs to the end.
+            max_duration_s: 30.0,
+            start: Start::Rest,
+            ..Integration::default()
+        },
+        breach_penetration_m: 0.05,
+    };
+    let s = summary(&scenario);
+    let t = &s.truth;
+    let speed_hz = scenario.speed_hz;
+    let synchronous = |f: f64| {
+        let k = (f / speed_hz).round();
+        k >= 1.0 && (f - k * speed_hz).abs() < 0.5
+    };
+    let rotor_1x = amplitude_near(&s.rotor_peaks, speed_hz);
+    let asynchronous = s
+        .rotor_peaks
+        .iter()
+        .filter(|p| !synchronous(p.freq_hz))
+        .max_by(|a, b| a.amp_m.total_cmp(&b.amp_m))
+        .expect("a non-synchronous peak");
+    // Non-synchronous whirl: a component off every harmonic, of at least a
+    // tenth of 1X, in the paper's 76–83 Hz band.
+    assert!(asynchronous.amp_m >= 0.1 * rotor_1x, "{:?}", s.rotor_peaks);
+    assert!(
+        (76.0..=83.0).contains(&asynchronous.freq_hz),
+        "{:?}",
+        s.rotor_peaks
+    );
+    // Rubbing, not clear of the ring, and not in continuous contact.
+    assert!(
+        t.contact_fraction > 0.5 && t.contact_fraction < 1.0,
+        "{t:?}"
+    );
+    assert_eq!(t.whirl_direction, WhirlDirection::Forward, "{t:?}");
 }

@@ -87,6 +87,13 @@ pub struct ScenarioArgs {
     /// is its inner radius minus the disk radius).
     #[arg(long, default_value_t = defaults::RING_CLEARANCE_M, value_name = "M", allow_negative_numbers = true)]
     pub clearance_m: f64,
+    /// Penetration beyond which the run stops as a casing breach, m
+    /// (default: the radial clearance, i.e. a whirl radius of twice it;
+    /// allowed [0, 10]). The rigid ring is an elastic support with nothing
+    /// behind it, and the paper sets no such limit: a larger bound lets its
+    /// support deflect further.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub breach_penetration_m: Option<f64>,
     /// Maximum simulated duration, s (the run stops earlier at steady state).
     #[arg(
         long,
@@ -155,7 +162,9 @@ impl ScenarioArgs {
                 max_duration_s,
                 ..Integration::default()
             },
-            breach_penetration_m: clearance_m.max(0.0),
+            breach_penetration_m: self
+                .breach_penetration_m
+                .unwrap_or_else(|| clearance_m.max(0.0)),
         })
     }
 
@@ -208,7 +217,8 @@ impl ScenarioArgs {
             "contact_stiffness_n_per_m": self.contact_stiffness_n_per_m,
             "eccentricity_m": self.eccentricity_m,
             "eccentricity_angle_rad": self.eccentricity_angle_deg.to_radians(),
-            "clearance_m": sc.breach_penetration_m,
+            "clearance_m": sc.clearance_m(),
+            "breach_penetration_m": sc.breach_penetration_m,
             "dt_s": sc.integration.dt_s,
         })
     }

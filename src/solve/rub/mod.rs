@@ -281,16 +281,27 @@ impl RubScenario {
         check("breach_penetration_m", self.breach_penetration_m, 0.0, 10.0)
     }
 
+    /// Radial clearance between the disk rim and the stator when
+    /// concentric, m: the rigid ring's r0, or the casing's inner radius minus
+    /// the disk radius.
+    pub fn clearance_m(&self) -> f64 {
+        match &self.stator {
+            Stator::RigidRing(r) => r.clearance_m,
+            Stator::FlexibleCasing(c) => {
+                let disk_radius_m = self.disk(&self.rotor).map_or(0.0, |d| d.radius_m);
+                c.params.inner_radius_m - disk_radius_m
+            }
+        }
+    }
+
     /// Smallest radial gap between the disk rim and the stator at rest, m
     /// (clearance minus eccentricity).
     pub fn min_gap_m(&self) -> f64 {
-        match &self.stator {
-            Stator::RigidRing(r) => r.clearance_m - r.geometry.eccentricity_m,
-            Stator::FlexibleCasing(c) => {
-                let disk_radius_m = self.disk(&self.rotor).map_or(0.0, |d| d.radius_m);
-                c.params.inner_radius_m - disk_radius_m - c.geometry.eccentricity_m
-            }
-        }
+        let eccentricity_m = match &self.stator {
+            Stator::RigidRing(r) => r.geometry.eccentricity_m,
+            Stator::FlexibleCasing(c) => c.geometry.eccentricity_m,
+        };
+        self.clearance_m() - eccentricity_m
     }
 
     fn disk<'a>(&self, rotor: &'a Rotor) -> Option<&'a crate::model::rotor::Disk> {
