@@ -20,7 +20,10 @@
 //! the decaying free vibration of the contact-constrained mode, still
 //! present in the window the steady-state detector accepts at 1 s; at 70 Hz
 //! the 160 Hz component *grows* from 1.3e-4 m (window at 1 s) to 3.4e-4 m
-//! (window at 4 s) while the detector already called the run steady. In
+//! (window at 4 s) while the detector already called the run steady, and
+//! then holds: started from rest with the detector held off, 0.38 mm at
+//! 4 s, 0.42 mm at 10 and at 20 s, locked at 160.0 Hz = 16/7 of 1X
+//! (measured 2026-12-17). In
 //! both cases its frequency is that of a contact-constrained mode, which is
 //! what the step must resolve, so the V8 frequency criterion is meaningful
 //! for the integrator; the amplitude of these components is not compared
