@@ -9,7 +9,7 @@
 //! |---|---|---|
 //! | 30 Hz (0.62 of the 48.1 Hz first critical) | no rub well below the critical speed | asserted: no contact, 1X only |
 //! | 47 Hz | weak continuous rub, 1X-dominated rotor, casing 2X–4X above 1X (Fig. 9) | asserted whole |
-//! | 70 Hz | intermittent rub, asynchronous 78.7 Hz (Fig. 10) | not reproduced: continuous contact, 1X + weak 160 Hz |
+//! | 70 Hz | intermittent rub, asynchronous 78.7 Hz (Fig. 10) | not with the defaults (continuous contact, 1X + weak 160 Hz); with a contact 10× softer and the breach bound raised, asserted: intermittent, 82.5 Hz |
 //! | 80 Hz | continuous contact, orbit close to the clearance circle (Fig. 11); rub force comparable to unbalance, off-synchronous 82.4 Hz | contact and orbit asserted; rub force 2.4× unbalance, no 82.4 Hz component |
 //! | 100 Hz | rub force above the unbalance force (Fig. 12), dominant peak 80.7 Hz below 1X | force ratio asserted; our rotor stays 1X-dominated |
 //!
@@ -158,6 +158,76 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
     }
 }
 
+/// Paper section 3.2.2 (Figure 10): at 70 Hz the rub turns intermittent —
+/// "the rotor repeatedly contacts and separates from the stator" — with an
+/// asynchronous rotor component at 78.7 Hz above 1X, and a stator spectrum
+/// with 1X, 2X and sidebands around them. Not with the default contact
+/// (1e7 N/m per node: continuous contact, docs/calibration.md finding 2).
+/// With k_c = 1e6 N/m, the softer contact DESIGN.md section 3 points to (the
+/// first mode stiffened by the contact near 80 Hz), and the breach bound
+/// raised to 50 mm, the run from rest settles within 6 s into forward
+/// quasi-periodic whirl: contact fraction 0.81, 2.2 impacts per revolution,
+/// 82.5 Hz at 71 % of 1X (2X + f_a = 222.5 Hz beside it), and casing
+/// components at f_a − 1X = 12.5 Hz and 2X − f_a = 57.5 Hz around 1X and
+/// 2X. The price, stated: the rim penetrates the nodes' contact springs by
+/// 22 mm, twice the clearance, which no real casing allows (the paper gives
+/// no k_c for its flexible casing), and the same contact overshoots at 80
+/// and 90 Hz (study 5).
+#[test]
+fn v9_70_hz_intermittent_rub_with_a_soft_contact() {
+    let speed_hz = 70.0;
+    let mut scenario = concentric(speed_hz, Start::Rest);
+    if let Stator::FlexibleCasing(c) = &mut scenario.stator {
+        c.contact_stiffness_n_per_m = 1e6;
+    }
+    scenario.breach_penetration_m = 0.05;
+    // Quasi-periodic: the steady-state test never passes, so the run goes
+    // to the end; the state has settled by 6 s (85.9 Hz at 4 s, 82.6 Hz at
+    // 6 s, 82.5 Hz at 10 and 15 s).
+    scenario.integration.max_duration_s = 8.0;
+    let s = summary(&scenario);
+    let t = &s.truth;
+    assert!(
+        t.contact_fraction > 0.5 && t.contact_fraction < 0.95,
+        "{t:?}"
+    );
+    assert!(t.impacts_per_rev >= 1.0, "{t:?}");
+    assert_eq!(t.whirl_direction, WhirlDirection::Forward, "{t:?}");
+    let (rotor_1x, f_a) = (
+        amplitude_near(&s.rotor_peaks, speed_hz),
+        largest_asynchronous(&s.rotor_peaks, speed_hz),
+    );
+    assert!(f_a.amp_m >= 0.3 * rotor_1x, "{:?}", s.rotor_peaks);
+    assert!((76.0..=83.0).contains(&f_a.freq_hz), "{:?}", s.rotor_peaks);
+    // Casing: 1X, 2X and a sideband k·1X ± f_a among its peaks.
+    let casing_has = |f: f64| amplitude_near(&s.casing_peaks, f) > 0.0;
+    assert!(
+        casing_has(speed_hz) && casing_has(2.0 * speed_hz),
+        "{:?}",
+        s.casing_peaks
+    );
+    let sideband = [f_a.freq_hz - speed_hz, 2.0 * speed_hz - f_a.freq_hz];
+    assert!(
+        sideband.iter().any(|&f| casing_has(f)),
+        "{:?}",
+        s.casing_peaks
+    );
+}
+
+/// The largest rotor peak that is not a multiple of `speed_hz` (within
+/// 0.5 Hz).
+fn largest_asynchronous(peaks: &[SpectralPeak], speed_hz: f64) -> SpectralPeak {
+    let synchronous = |f: f64| {
+        let k = (f / speed_hz).round();
+        k >= 1.0 && (f - k * speed_hz).abs() < 0.5
+    };
+    *peaks
+        .iter()
+        .filter(|p| !synchronous(p.freq_hz))
+        .max_by(|a, b| a.amp_m.total_cmp(&b.amp_m))
+        .expect("a non-synchronous peak")
+}
+
 /// V11, paper section 3.5 (Figure 27): the rigid ring (massless, on an
 /// elastic support of 1e7 N/m, r0 = 10 mm) at 70 Hz "exhibit[s]
 /// non-synchronous whirl trajectories and corresponding harmonic frequency
@@ -203,17 +273,8 @@ fn v11_rigid_ring_70_hz_non_synchronous_whirl() {
     let s = summary(&scenario);
     let t = &s.truth;
     let speed_hz = scenario.speed_hz;
-    let synchronous = |f: f64| {
-        let k = (f / speed_hz).round();
-        k >= 1.0 && (f - k * speed_hz).abs() < 0.5
-    };
     let rotor_1x = amplitude_near(&s.rotor_peaks, speed_hz);
-    let asynchronous = s
-        .rotor_peaks
-        .iter()
-        .filter(|p| !synchronous(p.freq_hz))
-        .max_by(|a, b| a.amp_m.total_cmp(&b.amp_m))
-        .expect("a non-synchronous peak");
+    let asynchronous = largest_asynchronous(&s.rotor_peaks, speed_hz);
     // Non-synchronous whirl: a component off every harmonic, of at least a
     // tenth of 1X, in the paper's 76–83 Hz band.
     assert!(asynchronous.amp_m >= 0.1 * rotor_1x, "{:?}", s.rotor_peaks);

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Re-runs studies 1-4 of docs/calibration.md and prints their tables.
+"""Re-runs studies 1-5 of docs/calibration.md and prints their tables.
 
 Usage (from the repository root, after `cargo build --release`):
 
@@ -42,6 +42,20 @@ def row(key, d, peaks=3):
     )
 
 
+def soft_row(key, d):
+    """A study 5 row: regime ... impacts per revolution, largest
+    penetration, the four largest rotor and casing peaks."""
+    if "breach" in d:
+        return f"| {key} | casing breach at {d['breach']} s |  |  |  |  |  |  |"
+    def peaks(name):
+        return " ".join(f"{p['freq_hz']:.1f}:{1e3 * p['amp_m']:.2f}" for p in d[name][:4])
+    return (
+        f"| {key} | {d['regime']} | {d['contact_fraction']:.2f} | "
+        f"{d['impacts_per_rev']:.2f} | {d['rub_to_unbalance_force_ratio']:.2f} | "
+        f"{1e3 * d['max_penetration_m']:.1f} | {peaks('rotor_peaks')} | {peaks('casing_peaks')} |"
+    )
+
+
 def runs(contact_stiffness, mu, u, start, speed_hz, eccentricity_m=0.0):
     return [
         "--speed-hz", str(speed_hz), "--unbalance-kgm", str(u), "--friction", str(mu),
@@ -70,12 +84,18 @@ def main():
         for s in [55, 65, 75, 90]:
             key = f"{s} | {start}"
             jobs.append(("4", key, runs("1e7", 0.02, 0.25, start, s, eccentricity_m=0.005)))
+    for s in [30, 47, 60, 70, 80, 90, 100]:
+        args = runs("1e6", 0.02, 0.25, "rest", s)
+        args[args.index("--duration-s") + 1] = "15"
+        jobs.append(("5", f"{s}", args + ["--breach-penetration-m", "0.05"]))
     with ThreadPoolExecutor(2) as pool:
         results = list(pool.map(lambda j: simulate(j[2]), jobs))
-    for study in ["1", "2", "3", "4"]:
+    for study in ["1", "2", "3", "4", "5"]:
         print(f"Study {study}:")
         for (s, key, _), d in zip(jobs, results):
-            if s == study:
+            if s == study and study == "5":
+                print(soft_row(key, d))
+            elif s == study:
                 print(row(key, d, peaks=5 if study == "4" else 3))
         print()
 
