@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Re-runs studies 1-5 of docs/calibration.md and prints their tables.
+"""Re-runs studies 1-6 of docs/calibration.md and prints their tables.
 
 Usage (from the repository root, after `cargo build --release`):
 
@@ -43,15 +43,16 @@ def row(key, d, peaks=3):
 
 
 def soft_row(key, d):
-    """A study 5 row: regime ... impacts per revolution, largest
-    penetration, the four largest rotor and casing peaks."""
+    """A study 5 or 6 row: regime ... impacts per revolution, force ratio,
+    whirl, largest penetration, the four largest rotor and casing peaks."""
     if "breach" in d:
-        return f"| {key} | casing breach at {d['breach']} s |  |  |  |  |  |  |"
+        return f"| {key} | casing breach at {d['breach']} s |  |  |  |  |  |  |  |"
     def peaks(name):
         return " ".join(f"{p['freq_hz']:.1f}:{1e3 * p['amp_m']:.2f}" for p in d[name][:4])
     return (
         f"| {key} | {d['regime']} | {d['contact_fraction']:.2f} | "
         f"{d['impacts_per_rev']:.2f} | {d['rub_to_unbalance_force_ratio']:.2f} | "
+        f"{d['whirl_direction']} | "
         f"{1e3 * d['max_penetration_m']:.1f} | {peaks('rotor_peaks')} | {peaks('casing_peaks')} |"
     )
 
@@ -88,12 +89,18 @@ def main():
         args = runs("1e6", 0.02, 0.25, "rest", s)
         args[args.index("--duration-s") + 1] = "15"
         jobs.append(("5", f"{s}", args + ["--breach-penetration-m", "0.05"]))
+    for k in ["2e6", "3e6"]:
+        for u in [0.15, 0.2, 0.25]:
+            for s in [47, 70, 80, 100]:
+                args = runs(k, 0.02, u, "rest", s)
+                args[args.index("--duration-s") + 1] = "10"
+                jobs.append(("6", f"{k} | {u:g} | {s}", args + ["--breach-penetration-m", "0.05"]))
     with ThreadPoolExecutor(2) as pool:
         results = list(pool.map(lambda j: simulate(j[2]), jobs))
-    for study in ["1", "2", "3", "4", "5"]:
+    for study in ["1", "2", "3", "4", "5", "6"]:
         print(f"Study {study}:")
         for (s, key, _), d in zip(jobs, results):
-            if s == study and study == "5":
+            if s == study and study in ("5", "6"):
                 print(soft_row(key, d))
             elif s == study:
                 print(row(key, d, peaks=5 if study == "4" else 3))
