@@ -12,6 +12,7 @@
 //! | 70 Hz | intermittent rub, asynchronous 78.7 Hz (Fig. 10) | not with the defaults (continuous contact, 1X + weak 160 Hz); with a contact 10× softer and the breach bound raised, asserted: intermittent, 82.5 Hz |
 //! | 80 Hz | continuous contact, orbit close to the clearance circle (Fig. 11); rub force comparable to unbalance, off-synchronous 82.4 Hz | contact and orbit asserted; rub force 2.4× unbalance, no 82.4 Hz component |
 //! | 100 Hz | rub force above the unbalance force (Fig. 12), dominant peak 80.7 Hz below 1X | force ratio asserted; our rotor stays 1X-dominated |
+//! | V11: rigid ring, 70 Hz | non-synchronous whirl (section 3.5, Fig. 27) | with μ = 0.02 (not the paper's 0.1) and the breach bound raised, asserted: 81.0 Hz at 60 % of 1X |
 //!
 //! At 80 and 100 Hz the linear orbit (9.3 and 7.6 mm) clears the 10 mm gap
 //! and a rubbing branch coexists with the contact-free one
