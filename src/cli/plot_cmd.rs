@@ -76,7 +76,7 @@ pub enum ChannelArg {
 }
 
 /// The flags --input refuses: a file's run or sweep has its own physics.
-const INPUT_CONFLICTS: [&str; 18] = [
+const INPUT_CONFLICTS: [&str; 19] = [
     "speed_hz",
     "model",
     "eccentricity_m",
@@ -87,6 +87,7 @@ const INPUT_CONFLICTS: [&str; 18] = [
     "contact_stiffness_n_per_m",
     "ring_stiffness_n_per_m",
     "clearance_m",
+    "breach_penetration_m",
     "duration_s",
     "dt_s",
     "start",
