@@ -27,15 +27,20 @@ fn refused(dir: &Path, out: &Path, args: &[&str], needle: &str) {
     let mut all = vec!["simulate"];
     all.extend_from_slice(args);
     all.extend(["--out", out.to_str().unwrap()]);
-    let o = rubgen(&all);
+    exits_2_naming(&all, needle);
+    let left: Vec<_> = std::fs::read_dir(dir).unwrap().flatten().collect();
+    assert!(left.is_empty(), "{args:?} left {left:?}");
+}
+
+/// Run rubgen with `args`; expect exit 2 and `needle` in the message.
+fn exits_2_naming(args: &[&str], needle: &str) {
+    let o = rubgen(args);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
     assert!(
         err.contains(needle),
         "{args:?}: message {err:?} lacks {needle:?}"
     );
-    let left: Vec<_> = std::fs::read_dir(dir).unwrap().flatten().collect();
-    assert!(left.is_empty(), "{args:?} left {left:?}");
 }
 
 #[test]
@@ -193,12 +198,6 @@ fn bench_bad_input_exits_2() {
     for (args, needle) in cases {
         let mut all = vec!["bench"];
         all.extend_from_slice(args);
-        let o = rubgen(&all);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(
-            err.contains(needle),
-            "{args:?}: message {err:?} lacks {needle:?}"
-        );
+        exits_2_naming(&all, needle);
     }
 }

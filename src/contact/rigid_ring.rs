@@ -44,6 +44,16 @@ pub struct RingContact {
     pub slip_m_per_s: f64,
 }
 
+impl RingContact {
+    /// Out of contact: no force, the (non-positive) `penetration_m`.
+    fn clear(penetration_m: f64) -> Self {
+        RingContact {
+            penetration_m,
+            ..RingContact::default()
+        }
+    }
+}
+
 impl RigidRing {
     /// Contact force on a disk of rim radius `disk_radius_m` spinning at
     /// `spin_rad_s`, centre at `p` with velocity `v`.
@@ -64,10 +74,7 @@ impl RigidRing {
     ) -> RingContact {
         match self.frame(c, p, v, spin_rad_s, disk_radius_m) {
             Ok(f) => self.contact_in(&f, self.friction.sign(f.slip_m_per_s)),
-            Err(penetration_m) => RingContact {
-                penetration_m,
-                ..RingContact::default()
-            },
+            Err(penetration_m) => RingContact::clear(penetration_m),
         }
     }
 
@@ -86,10 +93,7 @@ impl RigidRing {
         let f = match self.frame(c, p, v, spin_rad_s, disk_radius_m) {
             Ok(f) => f,
             Err(penetration_m) => {
-                let contact = RingContact {
-                    penetration_m,
-                    ..RingContact::default()
-                };
+                let contact = RingContact::clear(penetration_m);
                 return (contact, RingContactJacobian::default());
             }
         };
