@@ -305,6 +305,108 @@ pub struct SingleMode {
     pub outputs: Vec<c64>,
 }
 
+/// The step of a [`Propagator`] in a loop where the input at the end of
+/// one step is the input at the start of the next (a contact force solved
+/// at the end of each step), with I inputs and O outputs, as one fused pass
+/// per step.
+///
+/// The first-order-hold step is η₊ = E η + w₀ b̃ u + w₁ b̃ u₊. The state
+/// kept is ζ = η − w₁ b̃ u, the modal state without the contribution of its
+/// own end input: the *prediction* of the step, before its end input is
+/// known. Then ζ₊ = E ζ + (E w₁ + w₀) b̃ u — the end input of one step is
+/// never added separately, and the prediction's outputs are read in the
+/// same pass. The arithmetic is the propagator's, regrouped: ζ's outputs
+/// equal those of [`Propagator::step_start`] to rounding.
+///
+/// (Each mode's coefficients are contiguous. Separate real and imaginary
+/// arrays, with the outputs as dot products, measured 20 % more
+/// instructions for a whole rigid-ring run with the rotor's 20 modes: the
+/// four output reductions then cost more than the vectorised update saves.)
+#[derive(Debug, Clone)]
+pub struct ChainedStep<const I: usize, const O: usize> {
+    modes: Vec<ChainedMode<I, O>>,
+}
+
+/// One mode's coefficients of a [`ChainedStep`].
+#[derive(Debug, Clone, Copy)]
+struct ChainedMode<const I: usize, const O: usize> {
+    e: c64,
+    /// (E w₁ + w₀) b̃_j per input j.
+    carry: [c64; I],
+    /// w₁ b̃_j per input j.
+    end: [c64; I],
+    /// c̃ (pair weight included) per output row.
+    output: [c64; O],
+}
+
+/// The kept state ζ of a [`ChainedStep`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainedState(Vec<c64>);
+
+impl<const I: usize, const O: usize> ChainedStep<I, O> {
+    /// The kept state ζ = η − w₁ b̃ u of the modal state `state`, whose
+    /// step ended with the input `u`.
+    pub fn deferred(&self, state: &ModalState, u: [f64; I]) -> ChainedState {
+        ChainedState(
+            self.modes
+                .iter()
+                .zip(&state.0)
+                .map(|(m, eta)| {
+                    let mut z = *eta;
+                    for (g, uj) in m.end.iter().zip(u) {
+                        z -= g * uj;
+                    }
+                    z
+                })
+                .collect(),
+        )
+    }
+
+    /// Advance the kept state over one step whose start input is `u` (the
+    /// end input of the step before) and return the outputs of the
+    /// prediction, Re(c̃ ζ₊) per row.
+    pub fn advance(&self, zeta: &mut ChainedState, u: [f64; I]) -> [f64; O] {
+        let mut y = [0.0; O];
+        for (m, z) in self.modes.iter().zip(zeta.0.iter_mut()) {
+            let mut next = m.e * *z;
+            for (g, uj) in m.carry.iter().zip(u) {
+                next += g * uj;
+            }
+            *z = next;
+            for (yr, c) in y.iter_mut().zip(&m.output) {
+                *yr += c.re * next.re - c.im * next.im;
+            }
+        }
+        y
+    }
+}
+
+impl Propagator {
+    /// The [`ChainedStep`] of this propagator; `None` unless it has exactly
+    /// I inputs and O outputs.
+    pub fn chained<const I: usize, const O: usize>(&self) -> Option<ChainedStep<I, O>> {
+        let n = self.len();
+        if self.inputs != I || self.output.len() != O * n {
+            return None;
+        }
+        let modes = self
+            .modes
+            .iter()
+            .enumerate()
+            .map(|(k, m)| {
+                let b = |j: usize| self.input[k * I + j];
+                ChainedMode {
+                    e: m.e,
+                    carry: std::array::from_fn(|j| (m.e * m.w1 + m.w0) * b(j)),
+                    end: std::array::from_fn(|j| m.w1 * b(j)),
+                    output: std::array::from_fn(|r| self.output[r * n + k]),
+                }
+            })
+            .collect();
+        Some(ChainedStep { modes })
+    }
+}
+
 /// Precomputed exact step terms of a sinusoidal input (see
 /// [`Propagator::sinusoid`]).
 #[derive(Debug, Clone)]
@@ -387,6 +489,47 @@ mod tests {
             let exact = u[0] / k
                 * (1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin()));
             assert!((p.output(&s, 0) - exact).abs() < 1e-12, "step {n}");
+        }
+    }
+
+    /// The chained step (one fused pass per step) gives the same predictions
+    /// as the propagator's own step, started, read, then completed with the
+    /// end input, on a two-mass system with two inputs and four outputs
+    /// under a varying input sequence.
+    #[test]
+    fn chained_step_equals_the_step_in_two_parts() {
+        let (m1, m2, k1, k2, c1) = (1.5, 0.7, 900.0, 400.0, 3.0);
+        let a = Mat::from_fn(4, 4, |i, j| {
+            [
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+                [-(k1 + k2) / m1, k2 / m1, -c1 / m1, 0.0],
+                [k2 / m2, -k2 / m2, 0.0, -c1 / m2],
+            ][i][j]
+        });
+        let b = Mat::from_fn(4, 2, |i, j| match (i, j) {
+            (2, 0) => 1.0 / m1,
+            (3, 1) => 1.0 / m2,
+            _ => 0.0,
+        });
+        let c = Mat::from_fn(4, 4, |i, j| f64::from(i == j));
+        let p = Propagator::new(&a, &b, &c, 0.004).unwrap();
+        let chained = p.chained::<2, 4>().expect("two inputs, four outputs");
+        assert!(p.chained::<1, 4>().is_none() && p.chained::<2, 3>().is_none());
+        let u = |n: usize| [(0.3 * n as f64).sin() * 5.0, (0.17 * n as f64).cos() - 0.5];
+        let mut eta = p.zero_state();
+        p.step(&mut eta, &[0, 1], &[1.0, -2.0], &u(0));
+        let mut zeta = chained.deferred(&eta, u(0));
+        let mut out = [0.0; 4];
+        for n in 1..300 {
+            p.step_start(&mut eta, &[0, 1], &u(n - 1));
+            p.outputs(&eta, &mut out);
+            let y = chained.advance(&mut zeta, u(n - 1));
+            for r in 0..4 {
+                let scale = out.iter().fold(1e-3f64, |m, v| m.max(v.abs()));
+                assert!((y[r] - out[r]).abs() <= 1e-12 * scale, "step {n} row {r}");
+            }
+            p.add_end_input(&mut eta, &[0, 1], &u(n));
         }
     }
 

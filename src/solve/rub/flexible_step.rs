@@ -298,13 +298,13 @@ pub(super) fn run(
         stator,
         disk_radius_m,
     };
-    let mut state_r = initial;
-    let mut state_c = casing.rest();
     let mut contacts: Vec<(usize, [f64; 2])> = Vec::new(); // force on the disk from node j
+    let mut state_r = rotor.run_state(&initial, total_on_disk(&contacts));
+    let mut state_c = casing.rest();
     let force_scale = (rotor.unbalance_force_n
         + stator.contact_stiffness_n_per_m * scenario.breach_penetration_m)
         .max(1.0);
-    let y0 = rotor.disk(&state_r, 0.0);
+    let y0 = rotor.disk(&initial, 0.0);
     let initial = Sample {
         unbalance_n: rotor.unbalance_force(0.0),
         ..record(
@@ -324,10 +324,9 @@ pub(super) fn run(
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
-        rotor.predict(&mut state_r, total_on_disk(&contacts));
-        casing.predict(&mut state_c, &modal_forces);
         let phasor = rotor.phasor(t1);
-        let pred = rotor.disk_at(&state_r, phasor);
+        let pred = rotor.advance(&mut state_r, total_on_disk(&contacts), phasor);
+        casing.predict(&mut state_c, &modal_forces);
         let (solved, report, contact) = solve_contacts(
             &step,
             &state_c,
@@ -347,7 +346,6 @@ pub(super) fn run(
         rec.stats.contact_candidates += report.candidates;
         rec.stats.unconverged_steps += usize::from(!report.converged);
         contacts = solved;
-        rotor.add_end_force(&mut state_r, total_on_disk(&contacts));
         modal_forces = casing.modal_forces(&contacts);
         casing.add_end_forces(&mut state_c, &modal_forces);
         // The end state: the prediction plus the end force's exact effect.

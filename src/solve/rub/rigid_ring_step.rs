@@ -75,9 +75,9 @@ pub(super) fn run(
         law,
         centre_m: law.geometry.centre_m(),
     };
-    let mut state = initial;
-    let y0 = plant.disk(&state, 0.0);
+    let y0 = plant.disk(&initial, 0.0);
     let mut contact = ring_force(ring, &y0, spin, disk_radius_m);
+    let mut state = plant.run_state(&initial, contact.force_n);
     let mut rec = Recorder::new(
         scenario,
         &sample(ring, 0.0, &y0, &contact, plant.unbalance_force(0.0)),
@@ -88,9 +88,8 @@ pub(super) fn run(
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
-        plant.predict(&mut state, contact.force_n);
         let phasor = plant.phasor(t1);
-        let pred = plant.disk_at(&state, phasor);
+        let pred = plant.advance(&mut state, contact.force_n, phasor);
         // Newton starts from the linear extrapolation of the last two
         // forces (smooth while the contact lasts).
         let mut f = if contact.normal_n > 0.0 && before.normal_n > 0.0 {
@@ -113,7 +112,6 @@ pub(super) fn run(
         contact = ring_force(ring, &y, spin, disk_radius_m);
         // Use the solved force (consistent with the state to the tolerance).
         contact.force_n = f;
-        plant.add_end_force(&mut state, contact.force_n);
         if rec.accept(&sample(
             ring,
             t1,

@@ -12,7 +12,7 @@
 use super::RubError;
 use crate::model::rotor::{DOFS_PER_NODE, Rotor};
 use crate::solve::modal::{Measured, rotor_first_order};
-use crate::solve::propagator::{ModalState, Propagator, SinusoidDrive};
+use crate::solve::propagator::{ChainedState, ChainedStep, ModalState, Propagator, SinusoidDrive};
 use faer::c64;
 
 /// Disk position and velocity (x, y, vx, vy).
@@ -22,6 +22,9 @@ pub type DiskState = [f64; 4];
 #[derive(Debug, Clone)]
 pub struct RotorPlant {
     propagator: Propagator,
+    /// The step as one pass, for the run loops (input: the rub force on
+    /// the disk; outputs: x, y, vx, vy).
+    chained: ChainedStep<2, 4>,
     unbalance: SinusoidDrive,
     /// Linear steady-state phasors (P, M) of the outputs x, y, vx, vy.
     steady_outputs: [(c64, c64); 4],
@@ -60,6 +63,9 @@ impl RotorPlant {
         ];
         let sys = rotor_first_order(&matrices, speed_hz, &[dx, dy], &outputs)?;
         let propagator = Propagator::new(&sys.a, &sys.b, &sys.c, dt_s)?;
+        let chained = propagator
+            .chained()
+            .expect("the rotor system has two inputs and four outputs");
         let omega = 2.0 * std::f64::consts::PI * speed_hz;
         let f = c64::from_polar(unbalance_kgm * omega * omega, unbalance_phase_rad);
         let unbalance = propagator.sinusoid(&[f, f * c64::new(0.0, -1.0)], omega);
@@ -73,6 +79,7 @@ impl RotorPlant {
         }
         Ok(RotorPlant {
             propagator,
+            chained,
             unbalance,
             steady_outputs,
             unbalance_phasor: f,
@@ -99,7 +106,7 @@ impl RotorPlant {
     }
 
     /// e^{iΩt}: the rotation phasor at `t_s`, shared by the reads of one
-    /// instant ([`Self::disk_at`], [`Self::unbalance_force_at`]).
+    /// instant ([`Self::advance`], [`Self::unbalance_force_at`]).
     pub fn phasor(&self, t_s: f64) -> c64 {
         c64::from_polar(1.0, self.spin_rad_s * t_s)
     }
@@ -109,16 +116,27 @@ impl RotorPlant {
             .map(|(plus, minus)| (plus * p + minus * p.conj()).re)
     }
 
-    /// Advance over [t, t + h] with rub force `f0` at the start and none at
-    /// the end (the end force is added by [`Self::add_end_force`] once
-    /// solved); the unbalance is in the steady part (module doc).
-    pub fn predict(&self, state: &mut ModalState, f0: [f64; 2]) {
-        self.propagator.step_start(state, &[0, 1], &f0);
+    /// The run state of the modal state `state` whose step ended with the
+    /// rub force `f` on the disk: the state without that force's
+    /// end-of-step contribution (see [`ChainedStep`]), which each
+    /// [`Self::advance`] then carries into the next step.
+    pub fn run_state(&self, state: &ModalState, f: [f64; 2]) -> ChainedState {
+        self.chained.deferred(state, f)
     }
 
-    /// Add the contribution of the end-of-step rub force `f1`.
-    pub fn add_end_force(&self, state: &mut ModalState, f1: [f64; 2]) {
-        self.propagator.add_end_input(state, &[0, 1], &f1);
+    /// Advance the run state over [t, t + h] whose start rub force `f` is the
+    /// end force of the step before (from [`Self::run_state`] or the last
+    /// `advance`), and return the disk's predicted (force-free) end state at
+    /// the instant of phasor `p` ([`Self::phasor`] of t + h). The end force,
+    /// once solved, acts on the disk through [`Self::end_sensitivity`] and
+    /// enters the state with the next step.
+    pub fn advance(&self, state: &mut ChainedState, f: [f64; 2], p: c64) -> DiskState {
+        let deviation = self.chained.advance(state, f);
+        let mut y = self.linear_disk_at(p);
+        for (v, d) in y.iter_mut().zip(deviation) {
+            *v += d;
+        }
+        y
     }
 
     /// Disk position and velocity at time `t_s` for the state `state`.
