@@ -17,8 +17,10 @@ pub struct SmallLu {
     n: usize,
     /// L below the diagonal, U on and above it, row-major.
     lu: Vec<f64>,
-    /// Row i of P A is row `perm[i]` of A.
-    perm: Vec<usize>,
+    /// The row interchanges: at elimination step k, rows k and `swaps[k]`
+    /// were exchanged (LAPACK's ipiv), so that a solve applies them to the
+    /// right-hand side in place.
+    swaps: Vec<usize>,
     /// A zero pivot was met (A is singular to working precision).
     singular: bool,
 }
@@ -30,7 +32,7 @@ impl SmallLu {
         let mut f = SmallLu {
             n,
             lu: a,
-            perm: (0..n).collect(),
+            swaps: (0..n).collect(),
             singular: false,
         };
         f.eliminate();
@@ -55,7 +57,7 @@ impl SmallLu {
                 for j in 0..n {
                     self.lu.swap(k * n + j, pivot_row * n + j);
                 }
-                self.perm.swap(k, pivot_row);
+                self.swaps[k] = pivot_row;
             }
             let (upper, lower) = self.lu.split_at_mut((k + 1) * n);
             let row_k = &upper[k * n..];
@@ -79,16 +81,18 @@ impl SmallLu {
         }
         let n = self.n;
         assert_eq!(b.len(), n, "right-hand side of the matrix's size");
-        let mut y: Vec<f64> = self.perm.iter().map(|&p| b[p]).collect();
+        for (k, &p) in self.swaps.iter().enumerate() {
+            b.swap(k, p);
+        }
         for i in 0..n {
-            let row = &self.lu[i * n..i * n + i];
-            y[i] -= dot(row, &y[..i]);
+            let (done, rest) = b.split_at_mut(i);
+            rest[0] -= dot(&self.lu[i * n..i * n + i], done);
         }
         for i in (0..n).rev() {
             let row = &self.lu[i * n..(i + 1) * n];
-            y[i] = (y[i] - dot(&row[i + 1..], &y[i + 1..])) / row[i];
+            let (head, solved) = b.split_at_mut(i + 1);
+            head[i] = (head[i] - dot(&row[i + 1..], solved)) / row[i];
         }
-        b.copy_from_slice(&y);
         true
     }
 }

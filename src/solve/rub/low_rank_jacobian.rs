@@ -40,6 +40,8 @@ pub struct LowRankJacobian {
     w: Vec<f64>,
     /// LU of M = I_n + W P.
     lu: SmallLu,
+    /// The solves' buffer for y = M⁻¹ W r (n values).
+    y: Vec<f64>,
 }
 
 impl LowRankJacobian {
@@ -69,21 +71,27 @@ impl LowRankJacobian {
                 q[0] * disk[0][0] + q[1] * disk[1][0],
                 q[0] * disk[0][1] + q[1] * disk[1][1],
             ];
-            for (col, v) in row.iter_mut().enumerate() {
-                *v = q[0] * c0[col] + q[1] * c1[col] + disk_q[col % 2];
+            // (column pairs: one node's x and y columns at a time)
+            let cols = c0.chunks_exact(2).zip(c1.chunks_exact(2));
+            for (v, (a, b)) in row.chunks_exact_mut(2).zip(cols) {
+                v[0] = q[0] * a[0] + q[1] * b[0] + disk_q[0];
+                v[1] = q[0] * a[1] + q[1] * b[1] + disk_q[1];
             }
         }
-        let m: Vec<f64> = (0..n * n)
-            .map(|i| {
-                let (l, k) = (i / n, i % n);
-                let wl = &w[l * dofs + 2 * k..l * dofs + 2 * k + 2];
-                f64::from(l == k) + wl[0] * p[k][0] + wl[1] * p[k][1]
-            })
-            .collect();
+        let mut m = Vec::with_capacity(n * n);
+        for (l, wl) in w.chunks_exact(dofs).enumerate() {
+            m.extend(
+                wl.chunks_exact(2)
+                    .zip(&p)
+                    .map(|(wk, pk)| wk[0] * pk[0] + wk[1] * pk[1]),
+            );
+            m[l * n + l] += 1.0;
+        }
         LowRankJacobian {
             p,
             w,
             lu: SmallLu::new(n, m),
+            y: Vec::with_capacity(n),
         }
     }
 }
@@ -97,18 +105,17 @@ impl Factorisation for LowRankJacobian {
     const REUSE_RATE: f64 = 0.01;
 
     /// z = r − P y with y = M⁻¹ W r.
-    fn solve_in_place(&self, r: &mut [f64]) -> bool {
-        let n = self.p.len();
-        let dofs = 2 * n;
-        let mut y: Vec<f64> = (0..n)
-            .map(|l| dot(&self.w[l * dofs..(l + 1) * dofs], r))
-            .collect();
-        if !self.lu.solve_in_place(&mut y) {
+    fn solve_in_place(&mut self, r: &mut [f64]) -> bool {
+        let dofs = 2 * self.p.len();
+        let y = &mut self.y;
+        y.clear();
+        y.extend(self.w.chunks_exact(dofs).map(|wl| dot(wl, r)));
+        if !self.lu.solve_in_place(y) {
             return false;
         }
-        for (l, pl) in self.p.iter().enumerate() {
-            r[2 * l] -= pl[0] * y[l];
-            r[2 * l + 1] -= pl[1] * y[l];
+        for ((rl, pl), yl) in r.chunks_exact_mut(2).zip(&self.p).zip(y.iter()) {
+            rl[0] -= pl[0] * yl;
+            rl[1] -= pl[1] * yl;
         }
         true
     }
@@ -141,7 +148,7 @@ mod tests {
                 })
             })
             .collect();
-        let jac = LowRankJacobian::new(&dyads, &casing, disk);
+        let mut jac = LowRankJacobian::new(&dyads, &casing, disk);
         let dense = DMatrix::from_fn(dofs, dofs, |i, j| {
             let Some((p, q)) = dyads[i / 2] else {
                 return f64::from(i == j);

@@ -77,7 +77,7 @@ pub trait Factorisation {
     /// iteration refactorises. The cheaper the factorisation, the smaller.
     const REUSE_RATE: f64;
     /// Overwrite `r` with J⁻¹ r; false when J is singular.
-    fn solve_in_place(&self, r: &mut [f64]) -> bool;
+    fn solve_in_place(&mut self, r: &mut [f64]) -> bool;
 }
 
 /// The dense LU factorisation of the exact Jacobian (nalgebra; the systems
@@ -95,7 +95,7 @@ impl DenseLu {
 impl Factorisation for DenseLu {
     const EXACT: bool = true;
     const REUSE_RATE: f64 = CHORD_RATE;
-    fn solve_in_place(&self, r: &mut [f64]) -> bool {
+    fn solve_in_place(&mut self, r: &mut [f64]) -> bool {
         let mut v = nalgebra::DVectorViewMut::from_slice(r, r.len());
         self.0.solve_mut(&mut v)
     }
@@ -182,7 +182,7 @@ pub fn solve_chord<F: Factorisation>(
             report.converged = true;
             return report;
         }
-        let (factor, fresh) = match cache.factor.take() {
+        let (mut factor, fresh) = match cache.factor.take() {
             Some(f) => (f, false),
             None => {
                 report.factorisations += 1;
