@@ -22,7 +22,7 @@
 //! 3–49, method 15; the first-order-hold formula is that of Franklin, Powell
 //! & Workman, *Digital Control of Dynamic Systems*, 1998, section 6.3).
 
-use faer::linalg::solvers::Solve;
+use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{Mat, c64};
 
 /// Errors building a propagator.
@@ -64,6 +64,13 @@ pub struct Propagator {
     output: Vec<c64>,
     eigenvalues: Vec<c64>,
     step_s: f64,
+    /// W, the eigenvectors of A (columns; all of them, both members of
+    /// every conjugate pair), and its LU: the maps between the modal state
+    /// and the system's own state z (see [`Self::system_state`]).
+    eigenvectors: Mat<c64>,
+    eigenvector_lu: PartialPivLu<c64>,
+    /// Column of W of each propagated mode.
+    keep: Vec<usize>,
 }
 
 /// State of a [`Propagator`]: the modal coordinates.
@@ -115,6 +122,9 @@ impl Propagator {
             .map(|(i, k)| c_modal[(i, keep[k])] * modes[k].weight)
             .collect();
         Ok(Propagator {
+            eigenvectors: w.to_owned(),
+            eigenvector_lu: lu,
+            keep: keep.clone(),
             eigenvalues: keep.iter().map(|&k| s[k]).collect(),
             modes,
             input,
@@ -134,6 +144,45 @@ impl Propagator {
     /// True when the system has no state.
     pub fn is_empty(&self) -> bool {
         self.modes.is_empty()
+    }
+
+    /// The system's own (real) state z = W η of the modal state `state`:
+    /// each conjugate pair's representative counts with its partner,
+    /// z = Σ weight_k Re(w_k η_k). The inverse of [`Self::modal_state`] for
+    /// the states of a real system.
+    pub fn system_state(&self, state: &ModalState) -> Vec<f64> {
+        let w = &self.eigenvectors;
+        (0..w.nrows())
+            .map(|i| {
+                self.keep
+                    .iter()
+                    .zip(&self.modes)
+                    .zip(&state.0)
+                    .map(|((&k, m), eta)| m.weight * (w[(i, k)] * eta).re)
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// Size of the system's own state z.
+    pub fn system_size(&self) -> usize {
+        self.eigenvectors.nrows()
+    }
+
+    /// The modal state of the system state `z` (η = W⁻¹ z, the propagated
+    /// members). With [`Self::system_state`] this carries a state from one
+    /// propagator to another of the same state space — the rotor at
+    /// another spin speed, whose state z is in the same (speed-independent)
+    /// coordinates.
+    pub fn modal_state(&self, z: &[f64]) -> ModalState {
+        assert_eq!(
+            z.len(),
+            self.eigenvectors.nrows(),
+            "a state of the system's size"
+        );
+        let rhs = Mat::<c64>::from_fn(z.len(), 1, |i, _| c64::new(z[i], 0.0));
+        let eta = self.eigenvector_lu.solve(&rhs);
+        ModalState(self.keep.iter().map(|&k| eta[(k, 0)]).collect())
     }
 
     /// The step h the coefficients are for, s.
@@ -362,6 +411,24 @@ impl<const I: usize, const O: usize> ChainedStep<I, O> {
         )
     }
 
+    /// The modal state η = ζ + w₁ b̃ u of the kept state `zeta` whose step
+    /// ended with the input `u` (the inverse of [`Self::deferred`]).
+    pub fn undeferred(&self, zeta: &ChainedState, u: [f64; I]) -> ModalState {
+        ModalState(
+            self.modes
+                .iter()
+                .zip(&zeta.0)
+                .map(|(m, z)| {
+                    let mut eta = *z;
+                    for (g, uj) in m.end.iter().zip(u) {
+                        eta += g * uj;
+                    }
+                    eta
+                })
+                .collect(),
+        )
+    }
+
     /// Advance the kept state over one step whose start input is `u` (the
     /// end input of the step before) and return the outputs of the
     /// prediction, Re(c̃ ζ₊) per row.
@@ -531,6 +598,33 @@ mod tests {
             }
             p.add_end_input(&mut eta, &[0, 1], &u(n));
         }
+    }
+
+    /// A real system state survives the trip to modal coordinates and back
+    /// (z → η = W⁻¹ z → Σ weight Re(w η)), for a damped two-mass system
+    /// whose modes are conjugate pairs.
+    #[test]
+    fn system_state_round_trip() {
+        let (m1, m2, k1, k2, c1) = (1.5, 0.7, 900.0, 400.0, 3.0);
+        let a = Mat::from_fn(4, 4, |i, j| {
+            [
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+                [-(k1 + k2) / m1, k2 / m1, -c1 / m1, 0.0],
+                [k2 / m2, -k2 / m2, 0.0, -c1 / m2],
+            ][i][j]
+        });
+        let b = Mat::from_fn(4, 1, |i, _| f64::from(i == 2));
+        let c = Mat::from_fn(1, 4, |_, j| f64::from(j == 0));
+        let p = Propagator::new(&a, &b, &c, 0.004).unwrap();
+        assert_eq!(p.len(), 2, "two conjugate pairs, one member each");
+        let z = [0.013, -0.002, 0.41, 1.7];
+        let back = p.system_state(&p.modal_state(&z));
+        for (x, y) in z.iter().zip(&back) {
+            assert!((x - y).abs() <= 1e-13, "{z:?} -> {back:?}");
+        }
+        // and the output read from the modal state is z's first entry
+        assert!((p.output(&p.modal_state(&z), 0) - z[0]).abs() <= 1e-13);
     }
 
     /// The exact sinusoid integration started from the steady state stays on

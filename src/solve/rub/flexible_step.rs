@@ -4,11 +4,12 @@
 //! responding to the forces within the step).
 
 use super::casing_plant::{CasingPlant, ModalOutputs};
+use super::continuation::StatorEnd;
 use super::low_rank_jacobian::LowRankJacobian;
 use super::newton::{self, ChordJacobian, DenseLu};
 use super::recorder::Recorder;
 use super::rotor_plant::{DiskState, RotorPlant};
-use super::{FlexibleCasing, RubError, RubRun, RubScenario, Sample};
+use super::{FlexibleCasing, RubError, RubRun, RubScenario, RunEnd, Sample};
 use crate::contact::{
     DiskKinematics, node_contact_force, node_contact_jacobian, node_contact_principal_stiffness,
 };
@@ -283,6 +284,9 @@ fn sum_forces(x: &[f64]) -> [f64; 2] {
     f
 }
 
+/// Run the scenario from the rotor's `initial` deviation state and, when
+/// continuing an earlier run, its casing state and contacts (`None`: the
+/// casing at rest, out of contact).
 pub(super) fn run(
     scenario: &RubScenario,
     rotor: &RotorPlant,
@@ -290,6 +294,7 @@ pub(super) fn run(
     stator: &FlexibleCasing,
     disk_radius_m: f64,
     initial: ModalState,
+    stator_start: Option<(ModalState, Contacts)>,
 ) -> Result<RubRun, RubError> {
     let dt = scenario.integration.dt_s;
     let step = Step {
@@ -298,9 +303,9 @@ pub(super) fn run(
         stator,
         disk_radius_m,
     };
-    let mut contacts: Vec<(usize, [f64; 2])> = Vec::new(); // force on the disk from node j
+    // (contacts: force on the disk from node j)
+    let (mut state_c, mut contacts) = stator_start.unwrap_or_else(|| (casing.rest(), Vec::new()));
     let mut state_r = rotor.run_state(&initial, total_on_disk(&contacts));
-    let mut state_c = casing.rest();
     let force_scale = (rotor.unbalance_force_n
         + stator.contact_stiffness_n_per_m * scenario.breach_penetration_m)
         .max(1.0);
@@ -321,9 +326,11 @@ pub(super) fn run(
     let mut cache = StepCache::default();
     let mut before: Contacts = Vec::new(); // the contacts of the step before
     let mut modal_forces = casing.modal_forces(&contacts); // of `contacts`
+    let mut t_end = 0.0;
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
+        t_end = t1;
         let phasor = rotor.phasor(t1);
         let pred = rotor.advance(&mut state_r, total_on_disk(&contacts), phasor);
         casing.predict(&mut state_c, &modal_forces);
@@ -358,7 +365,15 @@ pub(super) fn run(
             break;
         }
     }
-    Ok(rec.finish(scenario, rotor.unbalance_force_n))
+    let end = RunEnd::new(
+        rotor.system_state(&state_r, total_on_disk(&contacts), t_end),
+        rotor.spin_rad_s * t_end + rotor.unbalance_phase_rad,
+        StatorEnd::FlexibleCasing {
+            casing: state_c,
+            contacts,
+        },
+    );
+    Ok(rec.finish(scenario, rotor.unbalance_force_n, end))
 }
 
 fn total_on_disk(contacts: &[(usize, [f64; 2])]) -> [f64; 2] {

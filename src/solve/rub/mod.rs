@@ -12,6 +12,7 @@
 //! the test suite checks it by halving the step (V8).
 
 mod casing_plant;
+mod continuation;
 pub mod defaults;
 mod error;
 mod flexible_step;
@@ -26,6 +27,7 @@ mod rigid_ring_step;
 mod rotor_plant;
 mod steady;
 
+pub use continuation::RunEnd;
 pub use error::RubError;
 pub use ground_truth::{GroundTruth, WHIRL_DIRECTION_SHARE, WhirlDirection, ground_truth};
 pub use history::{History, Sample};
@@ -213,6 +215,9 @@ pub struct RubRun {
     pub truth: GroundTruth,
     /// Integration diagnostics.
     pub stats: RunStats,
+    /// The state at the end, for a run at another speed to continue from
+    /// ([`simulate_from`]).
+    pub end: RunEnd,
 }
 
 impl RubScenario {
@@ -316,6 +321,26 @@ impl RubScenario {
 /// thread count (DESIGN.md section 6 forbids that), and scenarios are
 /// parallelised across, not within (section 8).
 pub fn simulate(scenario: &RubScenario) -> Result<RubRun, RubError> {
+    run(scenario, None)
+}
+
+/// [`simulate`], continuing from the end of an earlier run (see
+/// [`RunEnd`]) instead of the scenario's start: a step of a speed sweep that
+/// follows one branch. The scenario's unbalance phase is replaced by the
+/// angle at which the earlier run's unbalance stood, so that the unbalance
+/// force turns on without a jump; the rotor and the stator must be those of
+/// the earlier run (a different stator kind, or a state of another size, is
+/// refused with [`RubError::InvalidParameter`]).
+pub fn simulate_from(scenario: &RubScenario, from: &RunEnd) -> Result<RubRun, RubError> {
+    from.check_stator(&scenario.stator)?;
+    let continued = RubScenario {
+        unbalance_phase_rad: from.unbalance_angle_rad,
+        ..scenario.clone()
+    };
+    run(&continued, Some(from))
+}
+
+fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError> {
     faer::set_global_parallelism(faer::Par::Seq);
     scenario.validate()?;
     let disk_radius_m = scenario.disk(&scenario.rotor).map_or(0.0, |d| d.radius_m);
@@ -327,7 +352,12 @@ pub fn simulate(scenario: &RubScenario) -> Result<RubRun, RubError> {
         scenario.unbalance_phase_rad,
         scenario.integration.dt_s,
     )?;
-    let initial = initial_state(scenario, &plant);
+    let initial = match from {
+        None => initial_state(scenario, &plant),
+        Some(end) => plant
+            .deviation_of(&end.rotor_state)
+            .ok_or_else(|| continuation::mismatch("rotor_state", "a state of the same rotor"))?,
+    };
     match &scenario.stator {
         Stator::RigidRing(ring) => {
             rigid_ring_step::run(scenario, &plant, ring, disk_radius_m, initial)
@@ -340,7 +370,30 @@ pub fn simulate(scenario: &RubScenario) -> Result<RubRun, RubError> {
                 c.geometry.centre_m(),
                 scenario.integration.dt_s,
             )?;
-            flexible_step::run(scenario, &plant, &casing, c, disk_radius_m, initial)
+            let stator_start = match from.map(|e| &e.stator) {
+                Some(continuation::StatorEnd::FlexibleCasing {
+                    casing: state,
+                    contacts,
+                }) => {
+                    if state.0.len() != casing.kept_modes {
+                        return Err(continuation::mismatch(
+                            "casing",
+                            "a state of the same casing",
+                        ));
+                    }
+                    Some((state.clone(), contacts.clone()))
+                }
+                _ => None,
+            };
+            flexible_step::run(
+                scenario,
+                &plant,
+                &casing,
+                c,
+                disk_radius_m,
+                initial,
+                stator_start,
+            )
         }
     }
 }

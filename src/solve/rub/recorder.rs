@@ -1,7 +1,9 @@
 //! What every stator's time loop does with a finished step: check it,
 //! record it, watch for steady state, and finally analyse the window.
 
-use super::{History, RubError, RubRun, RubScenario, RunClock, RunStats, Sample, ground_truth};
+use super::{
+    History, RubError, RubRun, RubScenario, RunClock, RunEnd, RunStats, Sample, ground_truth,
+};
 
 /// History, diagnostics and the run clock of one simulation.
 pub(crate) struct Recorder {
@@ -48,7 +50,12 @@ impl Recorder {
     }
 
     /// Close the run: window, steady-state flag and ground truth.
-    pub(crate) fn finish(mut self, scenario: &RubScenario, unbalance_force_n: f64) -> RubRun {
+    pub(crate) fn finish(
+        mut self,
+        scenario: &RubScenario,
+        unbalance_force_n: f64,
+        end: RunEnd,
+    ) -> RubRun {
         self.stats.simulated_s = self.stats.steps as f64 * scenario.integration.dt_s;
         let (window_start, steady_state_reached) = self.clock.finish(self.history.len());
         let truth = ground_truth(
@@ -63,6 +70,7 @@ impl Recorder {
             steady_state_reached,
             truth,
             stats: self.stats,
+            end,
         }
     }
 }

@@ -1,9 +1,10 @@
 //! Time stepping against the rigid ring: one implicit 2-unknown contact
 //! solve (the rub force on the disk) per step.
 
+use super::continuation::StatorEnd;
 use super::recorder::Recorder;
 use super::rotor_plant::DiskState;
-use super::{RubError, RubRun, RubScenario, Sample, newton};
+use super::{RubError, RubRun, RubScenario, RunEnd, Sample, newton};
 use crate::contact::RigidRing;
 use crate::contact::rigid_ring::{RingContact, RingContactJacobian};
 use crate::solve::propagator::ModalState;
@@ -85,9 +86,11 @@ pub(super) fn run(
     let force_scale = (plant.unbalance_force_n + law.stiffness_n_per_m * law.clearance_m).max(1.0);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
     let mut before = RingContact::default(); // the contact of the step before
+    let mut t_end = 0.0;
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
+        t_end = t1;
         let phasor = plant.phasor(t1);
         let pred = plant.advance(&mut state, contact.force_n, phasor);
         // Newton starts from the linear extrapolation of the last two
@@ -122,7 +125,12 @@ pub(super) fn run(
             break;
         }
     }
-    Ok(rec.finish(scenario, plant.unbalance_force_n))
+    let end = RunEnd::new(
+        plant.system_state(&state, contact.force_n, t_end),
+        plant.spin_rad_s * t_end + plant.unbalance_phase_rad,
+        StatorEnd::RigidRing,
+    );
+    Ok(rec.finish(scenario, plant.unbalance_force_n, end))
 }
 
 /// The ring moves with the contact: its support deflects by the

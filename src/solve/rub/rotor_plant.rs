@@ -139,6 +139,40 @@ impl RotorPlant {
         y
     }
 
+    /// The rotor's own state z (see [`Propagator::system_state`]: the
+    /// undamped modal coordinates, the same at every spin speed) at `t_s`,
+    /// from the run state `state` whose last step ended with the rub force
+    /// `f`: the deviation plus the linear unbalance response at `t_s`.
+    pub fn system_state(&self, state: &ChainedState, f: [f64; 2], t_s: f64) -> Vec<f64> {
+        let mut eta = self.chained.undeferred(state, f);
+        let steady = self.propagator.sinusoid_steady_state(&self.unbalance, t_s);
+        for (e, p) in eta.0.iter_mut().zip(&steady.0) {
+            *e += p;
+        }
+        self.propagator.system_state(&eta)
+    }
+
+    /// The modal deviation state (from the linear unbalance response) at
+    /// t = 0 of the rotor's own state `z`, for a run that continues from
+    /// another plant's [`Self::system_state`]. `None` when `z` is not a
+    /// state of this rotor (another size).
+    pub fn deviation_of(&self, z: &[f64]) -> Option<ModalState> {
+        if z.len() != self.system_size() {
+            return None;
+        }
+        let mut xi = self.propagator.modal_state(z);
+        let steady = self.propagator.sinusoid_steady_state(&self.unbalance, 0.0);
+        for (e, p) in xi.0.iter_mut().zip(&steady.0) {
+            *e -= p;
+        }
+        Some(xi)
+    }
+
+    /// Size of the rotor's own state z.
+    pub fn system_size(&self) -> usize {
+        self.propagator.system_size()
+    }
+
     /// Disk position and velocity at time `t_s` for the state `state`.
     pub fn disk(&self, state: &ModalState, t_s: f64) -> DiskState {
         self.disk_at(state, self.phasor(t_s))

@@ -1,0 +1,123 @@
+//! Continuing a run from where another ended (`simulate_from`), the step of
+//! a branch-following speed sweep.
+//!
+//! The reference is the solver itself without the hand-over: a run of
+//! T₁ + T₂ seconds must be reproduced by a run of T₁ followed by a run of
+//! T₂ that continues from its end at the same speed. The hand-over goes
+//! through the rotor's own state (W η, then W⁻¹ z in the continuing plant),
+//! the unbalance angle and, for the flexible casing, its modal state and
+//! contact forces; each is exact, so the two trajectories agree to
+//! rounding (measured: 1.2e-13 m on the rigid ring, 9.4e-13 m on the
+//! flexible casing, over orbits of 10–15 mm). The tolerance, 1e-9 m, is far
+//! above rounding and far below what a missing piece of state gives:
+//! starting the continued flexible run with the casing at rest (its
+//! contacts kept) departs by 6.6e-4 m.
+
+use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
+use rubgen::model::casing::CasingParams;
+use rubgen::model::rotor::Rotor;
+use rubgen::solve::rub::{
+    FlexibleCasing, Integration, RubError, RubScenario, Start, Stator, defaults, simulate,
+    simulate_from,
+};
+
+fn scenario(stator: Stator, speed_hz: f64, duration_s: f64) -> RubScenario {
+    RubScenario {
+        rotor: Rotor::paper_default(),
+        disk_node: 0,
+        speed_hz,
+        unbalance_kgm: defaults::UNBALANCE_KGM,
+        unbalance_phase_rad: 0.3,
+        stator,
+        integration: Integration {
+            // exactly `duration_s`: no steady state may end the run early
+            max_duration_s: duration_s,
+            min_settle_s: duration_s,
+            start: Start::Auto,
+            ..Integration::default()
+        },
+        breach_penetration_m: 0.010,
+    }
+}
+
+/// The ring of `rubgen bench` (1e8 N/m: the paper's 1e7 N/m support
+/// deflects past the 10 mm breach bound at 70 Hz, see the V11 test).
+fn rigid_ring() -> Stator {
+    Stator::RigidRing(RigidRing {
+        stiffness_n_per_m: 1e8,
+        clearance_m: defaults::RING_CLEARANCE_M,
+        friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
+        geometry: ClearanceGeometry::concentric(),
+    })
+}
+
+fn flexible_casing() -> Stator {
+    let params = CasingParams::default();
+    Stator::FlexibleCasing(FlexibleCasing {
+        solver_cutoff_hz: params.cutoff_hz,
+        probe_node: 16,
+        params,
+        contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
+        friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
+        geometry: ClearanceGeometry::concentric(),
+    })
+}
+
+/// Largest difference of the disk and casing-probe positions between the
+/// continued run and the second part of the long one, m; and the long
+/// run's largest rub force over that part, N (to show it rubs).
+fn split_run_gap(stator: Stator, first_s: f64, second_s: f64) -> (f64, f64) {
+    let speed_hz = 70.0;
+    let long = simulate(&scenario(stator.clone(), speed_hz, first_s + second_s)).unwrap();
+    let first = simulate(&scenario(stator.clone(), speed_hz, first_s)).unwrap();
+    let second = simulate_from(&scenario(stator, speed_hz, second_s), &first.end).unwrap();
+    let offset = first.history.len() - 1; // the continued run's sample 0 is the first's last
+    let (l, c) = (&long.history, &second.history);
+    assert_eq!(
+        c.len() + offset,
+        l.len(),
+        "the two parts cover the long run"
+    );
+    let mut gap = 0.0f64;
+    let mut rub = 0.0f64;
+    for i in 0..c.len() {
+        let j = offset + i;
+        for (a, b) in [
+            (c.disk_x_m[i], l.disk_x_m[j]),
+            (c.disk_y_m[i], l.disk_y_m[j]),
+            (c.casing_x_m[i], l.casing_x_m[j]),
+            (c.casing_y_m[i], l.casing_y_m[j]),
+        ] {
+            gap = gap.max((a - b).abs());
+        }
+        rub = rub.max(l.rub_fx_n[j].hypot(l.rub_fy_n[j]));
+    }
+    (gap, rub)
+}
+
+#[test]
+fn a_continued_rigid_ring_run_is_the_rest_of_the_long_run() {
+    let (gap, rub) = split_run_gap(rigid_ring(), 0.3, 0.2);
+    assert!(rub > 1e3, "the runs rub ({rub} N peak)");
+    assert!(gap <= 1e-9, "continued run departs by {gap} m");
+}
+
+#[test]
+fn a_continued_flexible_casing_run_is_the_rest_of_the_long_run() {
+    let (gap, rub) = split_run_gap(flexible_casing(), 0.15, 0.1);
+    assert!(rub > 1e3, "the runs rub ({rub} N peak)");
+    assert!(gap <= 1e-9, "continued run departs by {gap} m");
+}
+
+/// A run of one stator model cannot continue one of the other: a typed
+/// error naming the continuation, not a panic or a silent restart.
+#[test]
+fn continuing_another_stator_model_is_refused() {
+    let first = simulate(&scenario(rigid_ring(), 30.0, 0.05)).unwrap();
+    let err = simulate_from(&scenario(flexible_casing(), 30.0, 0.05), &first.end).unwrap_err();
+    assert!(
+        matches!(&err, RubError::InvalidParameter { name, .. } if name == "continuation.stator"),
+        "{err}"
+    );
+    assert!(err.is_invalid_input());
+}
