@@ -1,7 +1,8 @@
 //! `rubgen sweep` end to end on the rigid ring (cheap enough for every
 //! `cargo test`): file layout, a failed speed recorded and not dropped, the
 //! no-rub Poincaré radius against the harmonic solution, thread-count
-//! independence, and bad input → exit code 2 with nothing written.
+//! independence, bad input → exit code 2 with nothing written, and (on the
+//! flexible casing) the branches a continuation run-up and run-down follow.
 
 use arrow_array::{Array, Float64Array, Int64Array, RecordBatch, StringArray};
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
@@ -316,6 +317,93 @@ fn sweep_bad_input_exits_2_and_writes_nothing() {
         &d,
         &["--from-hz", "40", "--to-hz", "50", "--step-hz", "5"],
         &missing,
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// `--continuation`: a run-up and a run-down over 70–90 Hz on the default
+/// flexible casing follow different branches, and the summary says which
+/// speeds continued.
+///
+/// At 80 and 90 Hz the contact-free orbit (the harmonic solution: 9.26 and
+/// 8.25 mm) fits inside the 10 mm clearance, so a contact-free steady state
+/// exists; at 70 Hz it does not (the linear orbit exceeds the clearance).
+/// The run-down starts at 90 Hz afresh (the default auto start, on the
+/// contact-free orbit), and continuing from there 80 Hz must stay on that
+/// orbit: its radius is the harmonic amplitude (to 1e-3, the tolerance of
+/// the no-rub check above) and nothing touches; at 70 Hz the branch ends
+/// and the run-down rubs. The run-up arrives at 80 and 90 Hz from the
+/// rubbing 70 Hz state and stays in contact all the time (measured: the
+/// rub-dominated branch, 13.4 and 14.3 mm), where a sweep that starts every
+/// speed afresh finds the contact-free orbit: the rub hysteresis
+/// (docs/calibration.md).
+#[test]
+fn continuation_sweeps_follow_one_branch_up_and_down() {
+    let d = tmp_dir("continuation");
+    let run = |direction: &str| -> serde_json::Value {
+        let out = d.join(format!("{direction}.parquet"));
+        let o = rubgen(&[
+            "sweep",
+            "--from-hz",
+            "70",
+            "--to-hz",
+            "90",
+            "--step-hz",
+            "10",
+            "--continuation",
+            direction,
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let summary = read(&d.join(format!("{direction}.summary.parquet")));
+        let continued = summary
+            .column_by_name("continued")
+            .unwrap()
+            .as_any()
+            .downcast_ref::<arrow_array::BooleanArray>()
+            .unwrap()
+            .clone();
+        let first = if direction == "up" { 0 } else { 2 };
+        for i in 0..3 {
+            assert_eq!(continued.value(i), i != first, "{direction}: row {i}");
+        }
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    let (up, down) = (run("up"), run("down"));
+    assert_eq!(up["sweep"]["continuation"], "up");
+    let field = |v: &serde_json::Value, i: usize, name: &str| -> f64 {
+        assert_eq!(v["speeds"][i]["status"], "ok", "{}", v["speeds"][i]);
+        v["speeds"][i]["summary"][name].as_f64().unwrap()
+    };
+    let rotor = Rotor::paper_default();
+    let u = Unbalance {
+        node: 0,
+        magnitude_kgm: 0.25,
+        phase_rad: 0.0,
+    };
+    let linear = |hz: f64| unbalance_response(&rotor, &u, 0, &[hz]).unwrap()[0].x_amp_m;
+    for (i, hz) in [(1, 80.0), (2, 90.0)] {
+        assert!(linear(hz) < 0.010, "{hz} Hz: a contact-free orbit exists");
+        assert_eq!(field(&up, i, "contact_fraction"), 1.0, "run-up at {hz} Hz");
+        assert!(field(&up, i, "mean_whirl_radius_m") > 0.010);
+        assert_eq!(
+            field(&down, i, "contact_fraction"),
+            0.0,
+            "run-down at {hz} Hz"
+        );
+        let r = field(&down, i, "mean_whirl_radius_m");
+        assert!(
+            (r - linear(hz)).abs() < 1e-3 * linear(hz),
+            "run-down at {hz} Hz: {r} m against the harmonic {} m",
+            linear(hz)
+        );
+    }
+    assert!(linear(70.0) > 0.010);
+    assert!(
+        field(&down, 0, "contact_fraction") > 0.9,
+        "run-down rubs at 70 Hz"
     );
     let _ = std::fs::remove_dir_all(&d);
 }

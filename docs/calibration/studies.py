@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""Re-runs studies 1-6 of docs/calibration.md and prints their tables.
+"""Re-runs studies 1-7 of docs/calibration.md and prints their tables.
 
 Usage (from the repository root, after `cargo build --release`):
 
     python3 docs/calibration/studies.py [path/to/rubgen] > tables.md
 
-Each row is one `rubgen simulate --json` run of the flexible casing with its
-defaults; two runs at a time. Standard library only.
+Each row of studies 1-6 is one `rubgen simulate --json` run of the flexible
+casing with its defaults, two runs at a time; study 7 is three `rubgen sweep
+--json` runs per case (every speed afresh, a run-up and a run-down with
+`--continuation`), one after another. Standard library only.
 """
 import json
 import re
@@ -65,6 +67,48 @@ def runs(contact_stiffness, mu, u, start, speed_hz, eccentricity_m=0.0):
     ]
 
 
+def sweep(args, direction=None):
+    """The per-speed entries of one `rubgen sweep --json`, speed order."""
+    cont = ["--continuation", direction] if direction else []
+    out = f"/tmp/rubgen-study7-{direction or 'fresh'}.parquet"
+    p = subprocess.run(
+        [RUBGEN, "sweep", *args, *cont, "--out", out, "--json"], capture_output=True, text=True
+    )
+    if p.returncode != 0:
+        sys.exit(f"rubgen sweep {' '.join(args)} failed: {p.stderr.strip()}")
+    return json.loads(p.stdout)["speeds"]
+
+
+def sweep_cell(entry):
+    """One sweep speed as regime, contact fraction, whirl, largest rotor
+    peaks (or the breach)."""
+    if entry["status"] != "ok":
+        m = re.search(r"casing breach at t = ([0-9.]+) s", entry["failure"])
+        return f"breach at {m.group(1)} s" if m else entry["failure"]
+    d = entry["summary"]
+    peaks = " ".join(f"{p['freq_hz']:.1f}:{1e3 * p['amp_m']:.2f}" for p in d["rotor_peaks"][:2])
+    return f"{d['regime']} {d['contact_fraction']:.2f} {d['whirl_direction']} {peaks}"
+
+
+def study7():
+    """Branch following: each case swept afresh, up and down."""
+    cases = [
+        ("defaults", ["--from-hz", "30", "--to-hz", "100", "--step-hz", "5"]),
+        (
+            "k_c 2e6, 0.2 kg·m, 50 mm bound",
+            ["--from-hz", "40", "--to-hz", "100", "--step-hz", "5",
+             "--contact-stiffness-n-per-m", "2e6", "--unbalance-kgm", "0.2",
+             "--breach-penetration-m", "0.05"],
+        ),
+    ]
+    print("Study 7:")
+    for name, args in cases:
+        fresh, up, down = sweep(args), sweep(args, "up"), sweep(args, "down")
+        for f, u, d in zip(fresh, up, down):
+            print(f"| {name} | {f['speed_hz']:g} | {sweep_cell(f)} | {sweep_cell(u)} | {sweep_cell(d)} |")
+    print()
+
+
 def main():
     jobs = []
     for mu in [0.02, 0.05, 0.1]:
@@ -105,6 +149,7 @@ def main():
             elif s == study:
                 print(row(key, d, peaks=5 if study == "4" else 3))
         print()
+    study7()
 
 
 if __name__ == "__main__":

@@ -24,7 +24,8 @@
 //!   `max_whirl_radius_m`, `mean_whirl_radius_m`, `max_penetration_m`,
 //!   `steady_state_reached`), and the largest [`PEAK_COLUMNS`] peaks of the
 //!   disk and casing-probe y signals (`rotor_peak_1_hz`, `rotor_peak_1_m`,
-//!   …, `casing_peak_1_hz`, …; null when absent), and `wall_s`.
+//!   …, `casing_peak_1_hz`, …; null when absent), `continued` (the run
+//!   started from the end of the speed before, see below) and `wall_s`.
 //!
 //! All three footers carry `rubgen.sweep` (the sweep's parameters as JSON).
 //!
@@ -32,6 +33,14 @@
 //! data do not depend on the thread count (only `wall_s` does). A speed that
 //! fails (casing breach, divergence, even a solver panic) is recorded with
 //! its reason and the sweep goes on.
+//!
+//! With `--continuation up` (or `down`) the speeds run one after another,
+//! rising from `--from-hz` (or falling from `--to-hz`), each continuing from
+//! the state in which the one before ended ([`simulate_from`]): a stepped
+//! run-up or run-down that follows one solution branch, where every speed
+//! of a parallel sweep starts afresh. A run-up and a run-down together show
+//! the hysteresis of the rub response. After a failed speed the next one
+//! starts afresh; the summary's `continued` column says which did not.
 
 use super::BadInput;
 use super::scenario_args::{ScenarioArgs, check_out_dir};
@@ -40,7 +49,7 @@ use rayon::prelude::*;
 use rubgen::io::{Column, SPECTRA_PART, SUMMARY_PART, sweep_companion, write_table_uncommitted};
 use rubgen::pipeline::{RunSummary, SpectralPeak, spectrum_up_to};
 use rubgen::solve::rub::periodicity::poincare_points;
-use rubgen::solve::rub::{RubScenario, simulate};
+use rubgen::solve::rub::{RubScenario, RunEnd, simulate, simulate_from};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -76,9 +85,33 @@ pub struct SweepArgs {
     /// to FILE.summary.parquet beside it).
     #[arg(long, value_name = "FILE.parquet")]
     out: PathBuf,
+    /// Run the speeds one after another, each from the end state of the one
+    /// before: `up` rises from --from-hz (a run-up), `down` falls from
+    /// --to-hz (a run-down). Default: every speed starts afresh, in
+    /// parallel.
+    #[arg(long, value_enum, value_name = "DIRECTION")]
+    continuation: Option<Direction>,
     /// Print the per-speed results as one JSON object.
     #[arg(long)]
     json: bool,
+}
+
+/// The direction of a continuation sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Direction {
+    /// Rising speed.
+    Up,
+    /// Falling speed.
+    Down,
+}
+
+impl Direction {
+    fn as_str(self) -> &'static str {
+        match self {
+            Direction::Up => "up",
+            Direction::Down => "down",
+        }
+    }
 }
 
 /// The steady-state spectra of one speed: bin frequencies, disk and
@@ -93,6 +126,8 @@ struct Spectra {
 struct SpeedResult {
     speed_hz: f64,
     outcome: Result<(RunSummary, Vec<[f64; 2]>, Spectra), String>,
+    /// Started from the end of the speed before (a continuation sweep).
+    continued: bool,
     wall_s: f64,
 }
 
@@ -131,14 +166,24 @@ pub fn summary_path(out: &Path) -> PathBuf {
     sweep_companion(out, SUMMARY_PART)
 }
 
-/// Run one speed; spectra are kept up to `spectra_max_hz`.
-fn run_speed(sc: &RubScenario, spectra_max_hz: f64) -> SpeedResult {
+/// Run one speed, afresh or continuing from `from`; spectra are kept up
+/// to `spectra_max_hz`. Returns the result and, when the run succeeded, its
+/// end state.
+fn run_speed(
+    sc: &RubScenario,
+    spectra_max_hz: f64,
+    from: Option<&RunEnd>,
+) -> (SpeedResult, Option<RunEnd>) {
     let start = Instant::now();
     // A panic in one scenario is recorded as that speed's failure rather
     // than aborting the sweep (the default hook still prints it).
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| simulate(sc)))
-        .map_err(|p| panic_message(p.as_ref()))
-        .and_then(|r| r.map_err(|e| e.to_string()));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match from {
+        None => simulate(sc),
+        Some(end) => simulate_from(sc, end),
+    }))
+    .map_err(|p| panic_message(p.as_ref()))
+    .and_then(|r| r.map_err(|e| e.to_string()));
+    let end = result.as_ref().ok().map(|run| run.end.clone());
     let outcome = result.map(|run| {
         let summary = RunSummary::of(&run, sc.integration.dt_s);
         let p = poincare_points(&run.history, run.window_start, sc.speed_hz);
@@ -153,11 +198,39 @@ fn run_speed(sc: &RubScenario, spectra_max_hz: f64) -> SpeedResult {
         };
         (summary, p[keep..].to_vec(), spectra)
     });
-    SpeedResult {
+    let result = SpeedResult {
         speed_hz: sc.speed_hz,
         outcome,
+        continued: from.is_some(),
         wall_s: start.elapsed().as_secs_f64(),
+    };
+    (result, end)
+}
+
+/// The speeds one after another in `direction`, each from the end of the
+/// one before (afresh after a failure); the results in speed order.
+fn run_continuation(
+    scenarios: &[RubScenario],
+    direction: Direction,
+    spectra_max_hz: f64,
+    pb: &ProgressBar,
+) -> Vec<SpeedResult> {
+    let order: Vec<&RubScenario> = match direction {
+        Direction::Up => scenarios.iter().collect(),
+        Direction::Down => scenarios.iter().rev().collect(),
+    };
+    let mut end: Option<RunEnd> = None;
+    let mut results = Vec::with_capacity(scenarios.len());
+    for sc in order {
+        let (r, e) = run_speed(sc, spectra_max_hz, end.as_ref());
+        end = e;
+        results.push(r);
+        pb.inc(1);
     }
+    if direction == Direction::Down {
+        results.reverse();
+    }
+    results
 }
 
 /// A solver panic as a failure reason.
@@ -199,16 +272,19 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         .build()?;
     let pb = progress_bar(scenarios.len());
     let start = Instant::now();
-    let results: Vec<SpeedResult> = pool.install(|| {
-        scenarios
-            .par_iter()
-            .map(|sc| {
-                let r = run_speed(sc, spectra_max_hz);
-                pb.inc(1);
-                r
-            })
-            .collect()
-    });
+    let results: Vec<SpeedResult> = match args.continuation {
+        Some(direction) => run_continuation(&scenarios, direction, spectra_max_hz, &pb),
+        None => pool.install(|| {
+            scenarios
+                .par_iter()
+                .map(|sc| {
+                    let (r, _) = run_speed(sc, spectra_max_hz, None);
+                    pb.inc(1);
+                    r
+                })
+                .collect()
+        }),
+    };
     pb.finish_and_clear();
     let wall_s = start.elapsed().as_secs_f64();
     let sweep_json = serde_json::json!({
@@ -216,6 +292,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         "to_hz": args.to_hz,
         "step_hz": args.step_hz,
         "speeds": grid.len(),
+        "continuation": args.continuation.map(Direction::as_str),
         "scenario": args.scenario.parameters_json(&scenarios[0]),
     });
     let meta = vec![("rubgen.sweep".to_string(), sweep_json.to_string())];
@@ -374,6 +451,10 @@ fn summary_columns(results: &[SpeedResult]) -> Vec<(&'static str, Column)> {
         ));
     }
     cols.push((
+        "continued",
+        Column::OptBool(results.iter().map(|r| Some(r.continued)).collect()),
+    ));
+    cols.push((
         "wall_s",
         Column::F64(results.iter().map(|r| r.wall_s).collect()),
     ));
@@ -410,11 +491,12 @@ fn print_json(
                     "speed_hz": r.speed_hz, "status": "ok", "summary": s,
                     "poincare_points": pts.len(),
                     "poincare_radius_min_m": lo, "poincare_radius_max_m": hi,
-                    "wall_s": r.wall_s,
+                    "continued": r.continued, "wall_s": r.wall_s,
                 })
             }
             Err(e) => serde_json::json!({
-                "speed_hz": r.speed_hz, "status": "failed", "failure": e, "wall_s": r.wall_s,
+                "speed_hz": r.speed_hz, "status": "failed", "failure": e,
+                "continued": r.continued, "wall_s": r.wall_s,
             }),
         })
         .collect();
