@@ -67,6 +67,10 @@ done
 finish
 "$rubgen" sweep --from-hz 20 --to-hz 110 --step-hz 2.5 "${common[@]}" \
   --threads "$jobs_max" --out "$work/sweep.parquet" >"$work/sweep.txt"
+# The same range as a run-down from the contact-free orbit at 110 Hz (auto
+# start), each speed from the end of the one above: the other branch.
+"$rubgen" sweep --from-hz 20 --to-hz 110 --step-hz 2.5 --continuation down \
+  --start auto --duration-s 4 --out "$work/sweep-down.parquet" >"$work/sweep-down.txt"
 
 plot() { "$rubgen" plot "$@" >/dev/null; }
 
@@ -87,8 +91,10 @@ plot full-spectrum --input "$work/eccentric-65.parquet" --out "$out/eccentric-65
 plot spectrum --db --input "$work/concentric-70.parquet" --out "$out/concentric-70-rotor-spectrum-db.png"
 plot spectrum --db --input "$work/concentric-100.parquet" --out "$out/concentric-100-rotor-spectrum-db.png"
 plot bifurcation --input "$work/sweep.parquet" --out "$out/concentric-bifurcation.png"
+plot bifurcation --input "$work/sweep-down.parquet" --out "$out/concentric-bifurcation-run-down.png"
 plot waterfall --input "$work/sweep.parquet" --channel casing --out "$out/concentric-waterfall-casing.png"
 plot campbell --out "$out/campbell.png"
 { echo; echo "## concentric sweep"; grep -v "^  points:" "$work/sweep.txt"; } >>"$summary"
+{ echo; echo "## concentric run-down"; grep -v "^  points:" "$work/sweep-down.txt"; } >>"$summary"
 
 echo "gallery regenerated in $((SECONDS - start)) s (after the build)"
