@@ -17,7 +17,9 @@
 //! At 80 and 100 Hz the linear orbit (9.3 and 7.6 mm) clears the 10 mm gap
 //! and a rubbing branch coexists with the contact-free one
 //! (docs/calibration.md, finding 5): the paper's figures are on the rubbing
-//! branch, which a start from rest reaches. What the model gives on the rows
+//! branch, which a start from rest reaches, and so does a run-up (`sweep
+//! --continuation up`, the same 13.4 mm and force ratios 2.44 and 3.00;
+//! calibration study 7, `tests/cli_sweep.rs`). What the model gives on the rows
 //! it does not reproduce, and V10, is in docs/calibration.md and the
 //! solver issue's closing notes, not asserted here.
 
