@@ -52,15 +52,11 @@ fn rigid_ring() -> Stator {
 }
 
 fn flexible_casing() -> Stator {
-    let params = CasingParams::default();
-    Stator::FlexibleCasing(FlexibleCasing {
-        solver_cutoff_hz: params.cutoff_hz,
-        probe_node: 16,
-        params,
-        contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-        friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
-        geometry: ClearanceGeometry::concentric(),
-    })
+    Stator::FlexibleCasing(FlexibleCasing::with_defaults(
+        CasingParams::default(),
+        defaults::FRICTION_COEFFICIENT,
+        ClearanceGeometry::concentric(),
+    ))
 }
 
 /// Largest difference of the disk and casing-probe positions between the

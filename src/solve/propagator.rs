@@ -559,12 +559,9 @@ mod tests {
         }
     }
 
-    /// The chained step (one fused pass per step) gives the same predictions
-    /// as the propagator's own step, started, read, then completed with the
-    /// end input, on a two-mass system with two inputs and four outputs
-    /// under a varying input sequence.
-    #[test]
-    fn chained_step_equals_the_step_in_two_parts() {
+    /// The state matrix of two masses on springs (ground–m1–m2), each
+    /// damped to ground, in z = [x1, x2, v1, v2]; and the masses.
+    fn two_masses() -> (Mat<f64>, [f64; 2]) {
         let (m1, m2, k1, k2, c1) = (1.5, 0.7, 900.0, 400.0, 3.0);
         let a = Mat::from_fn(4, 4, |i, j| {
             [
@@ -574,6 +571,16 @@ mod tests {
                 [k2 / m2, -k2 / m2, 0.0, -c1 / m2],
             ][i][j]
         });
+        (a, [m1, m2])
+    }
+
+    /// The chained step (one fused pass per step) gives the same predictions
+    /// as the propagator's own step, started, read, then completed with the
+    /// end input, on a two-mass system with two inputs and four outputs
+    /// under a varying input sequence.
+    #[test]
+    fn chained_step_equals_the_step_in_two_parts() {
+        let (a, [m1, m2]) = two_masses();
         let b = Mat::from_fn(4, 2, |i, j| match (i, j) {
             (2, 0) => 1.0 / m1,
             (3, 1) => 1.0 / m2,
@@ -605,15 +612,7 @@ mod tests {
     /// whose modes are conjugate pairs.
     #[test]
     fn system_state_round_trip() {
-        let (m1, m2, k1, k2, c1) = (1.5, 0.7, 900.0, 400.0, 3.0);
-        let a = Mat::from_fn(4, 4, |i, j| {
-            [
-                [0.0, 0.0, 1.0, 0.0],
-                [0.0, 0.0, 0.0, 1.0],
-                [-(k1 + k2) / m1, k2 / m1, -c1 / m1, 0.0],
-                [k2 / m2, -k2 / m2, 0.0, -c1 / m2],
-            ][i][j]
-        });
+        let (a, _) = two_masses();
         let b = Mat::from_fn(4, 1, |i, _| f64::from(i == 2));
         let c = Mat::from_fn(1, 4, |_, j| f64::from(j == 0));
         let p = Propagator::new(&a, &b, &c, 0.004).unwrap();
