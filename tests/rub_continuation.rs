@@ -117,3 +117,38 @@ fn continuing_another_stator_model_is_refused() {
     );
     assert!(err.is_invalid_input());
 }
+
+/// Handing over to another speed keeps the disk where it was, moving as it
+/// was: the rotor's own state is in the undamped modal coordinates of the
+/// non-rotating rotor, which do not depend on the spin speed, so the
+/// continued run's first sample (70 → 75 Hz here, rubbing) repeats the
+/// ended run's last one — position to 1e-12 m and velocity to 1e-9 m/s
+/// (rounding of the two modal maps; measured 1e-17 m and 6e-15 m/s on an
+/// 11 mm orbit) — and the unbalance force keeps its direction to 1e-9 rad
+/// (measured 6e-16 rad; its magnitude changes with Ω²).
+#[test]
+fn the_hand_over_to_another_speed_is_continuous() {
+    let first = simulate(&scenario(rigid_ring(), 70.0, 0.2)).unwrap();
+    let second = simulate_from(&scenario(rigid_ring(), 75.0, 0.05), &first.end).unwrap();
+    let (a, b) = (&first.history, &second.history);
+    let last = a.len() - 1;
+    assert!(a.rub_fx_n[last].hypot(a.rub_fy_n[last]) > 1e3, "in contact");
+    for (x, y, tol) in [
+        (a.disk_x_m[last], b.disk_x_m[0], 1e-12),
+        (a.disk_y_m[last], b.disk_y_m[0], 1e-12),
+        (a.disk_vx_m_per_s[last], b.disk_vx_m_per_s[0], 1e-9),
+        (a.disk_vy_m_per_s[last], b.disk_vy_m_per_s[0], 1e-9),
+    ] {
+        assert!((x - y).abs() <= tol, "{x} then {y}");
+    }
+    // the angle between the two force directions, free of the ±π wrap
+    let (f0, f1) = (
+        [a.unbalance_fx_n[last], a.unbalance_fy_n[last]],
+        [b.unbalance_fx_n[0], b.unbalance_fy_n[0]],
+    );
+    let turn = (f0[0] * f1[1] - f0[1] * f1[0]).atan2(f0[0] * f1[0] + f0[1] * f1[1]);
+    assert!(
+        turn.abs() <= 1e-9,
+        "the unbalance force turns by {turn} rad"
+    );
+}
