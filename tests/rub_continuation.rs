@@ -105,17 +105,31 @@ fn a_continued_flexible_casing_run_is_the_rest_of_the_long_run() {
     assert!(gap <= 1e-9, "continued run departs by {gap} m");
 }
 
-/// A run of one stator model cannot continue one of the other: a typed
-/// error naming the continuation, not a panic or a silent restart.
+/// A run cannot continue into another stator model, another rotor or
+/// another casing (their states would mean nothing there): a typed error
+/// naming what differs, not a panic or a silent restart.
 #[test]
-fn continuing_another_stator_model_is_refused() {
-    let first = simulate(&scenario(rigid_ring(), 30.0, 0.05)).unwrap();
-    let err = simulate_from(&scenario(flexible_casing(), 30.0, 0.05), &first.end).unwrap_err();
-    assert!(
-        matches!(&err, RubError::InvalidParameter { name, .. } if name == "continuation.stator"),
-        "{err}"
-    );
-    assert!(err.is_invalid_input());
+fn continuing_into_another_model_is_refused() {
+    let refused = |err: RubError, what: &str| {
+        let name = format!("continuation.{what}");
+        assert!(
+            matches!(&err, RubError::InvalidParameter { name: n, .. } if *n == name),
+            "{err}"
+        );
+        assert!(err.is_invalid_input());
+    };
+    let ring = simulate(&scenario(rigid_ring(), 30.0, 0.05)).unwrap();
+    let casing = simulate(&scenario(flexible_casing(), 30.0, 0.05)).unwrap();
+    let err = simulate_from(&scenario(flexible_casing(), 30.0, 0.05), &ring.end).unwrap_err();
+    refused(err, "stator");
+    let mut heavier = scenario(rigid_ring(), 30.0, 0.05);
+    heavier.rotor.disks[0].mass_kg *= 1.1;
+    refused(simulate_from(&heavier, &ring.end).unwrap_err(), "rotor");
+    let mut thicker = scenario(flexible_casing(), 30.0, 0.05);
+    if let Stator::FlexibleCasing(c) = &mut thicker.stator {
+        c.params.thickness_m *= 1.2;
+    }
+    refused(simulate_from(&thicker, &casing.end).unwrap_err(), "casing");
 }
 
 /// Handing over to another speed keeps the disk where it was, moving as it

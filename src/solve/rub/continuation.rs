@@ -19,12 +19,16 @@
 //! contact forces of the last step. The change of speed itself is a step:
 //! the gyroscopic and the unbalance terms take the new speed at once.
 
-use super::{RubError, Stator};
+use super::{RubError, RubScenario, Stator};
+use crate::model::casing::CasingParams;
+use crate::model::rotor::Rotor;
 use crate::solve::propagator::ModalState;
 
 /// Where a run ended, to continue from ([`super::simulate_from`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunEnd {
+    /// The rotor of the run (a continuation must use the same one).
+    pub(super) rotor: Rotor,
     /// The rotor's own state z at the end.
     pub(super) rotor_state: Vec<f64>,
     /// The unbalance's angular position at the end, rad, in [−π, π].
@@ -40,37 +44,62 @@ pub(super) enum StatorEnd {
     /// disk's position and velocity).
     RigidRing,
     /// The casing's modal state and the last contacts (ring node, force on
-    /// the disk, N).
+    /// the disk, N), with the casing and solver cut-off they belong to.
     FlexibleCasing {
+        params: CasingParams,
+        solver_cutoff_hz: f64,
         casing: ModalState,
         contacts: Vec<(usize, [f64; 2])>,
     },
 }
 
 impl RunEnd {
-    /// The end of a run whose unbalance stood at `angle_rad` (any value;
-    /// wrapped here).
-    pub(super) fn new(rotor_state: Vec<f64>, angle_rad: f64, stator: StatorEnd) -> Self {
+    /// The end of a run of `rotor` whose unbalance stood at `angle_rad`
+    /// (any value; wrapped here).
+    pub(super) fn new(
+        rotor: Rotor,
+        rotor_state: Vec<f64>,
+        angle_rad: f64,
+        stator: StatorEnd,
+    ) -> Self {
         let tau = std::f64::consts::TAU;
         let wrapped = angle_rad - tau * (angle_rad / tau).round();
         RunEnd {
+            rotor,
             rotor_state,
             unbalance_angle_rad: wrapped,
             stator,
         }
     }
 
-    /// Refuse to continue a run of another stator kind.
-    pub(super) fn check_stator(&self, stator: &Stator) -> Result<(), RubError> {
-        let same = matches!(
-            (&self.stator, stator),
-            (StatorEnd::RigidRing, Stator::RigidRing(_))
-                | (StatorEnd::FlexibleCasing { .. }, Stator::FlexibleCasing(_))
-        );
-        if same {
-            Ok(())
-        } else {
-            Err(mismatch("stator", "a run of the same stator model"))
+    /// Refuse to continue into a scenario whose rotor, stator kind or
+    /// casing differ from the ended run's (its states would mean nothing
+    /// there). Speed, unbalance, friction, contact stiffness and the
+    /// integration settings may change.
+    pub(super) fn check_fits(&self, scenario: &RubScenario) -> Result<(), RubError> {
+        if self.rotor != scenario.rotor {
+            return Err(mismatch("rotor", "the rotor of the ended run"));
+        }
+        match (&self.stator, &scenario.stator) {
+            (StatorEnd::RigidRing, Stator::RigidRing(_)) => Ok(()),
+            (
+                StatorEnd::FlexibleCasing {
+                    params,
+                    solver_cutoff_hz,
+                    ..
+                },
+                Stator::FlexibleCasing(c),
+            ) => {
+                if *params == c.params && *solver_cutoff_hz == c.solver_cutoff_hz {
+                    Ok(())
+                } else {
+                    Err(mismatch(
+                        "casing",
+                        "the casing and solver cut-off of the ended run",
+                    ))
+                }
+            }
+            _ => Err(mismatch("stator", "a run of the same stator model")),
         }
     }
 }

@@ -366,9 +366,12 @@ pub(super) fn run(
         }
     }
     let end = RunEnd::new(
+        scenario.rotor.clone(),
         rotor.system_state(&state_r, total_on_disk(&contacts), t_end),
         rotor.spin_rad_s * t_end + rotor.unbalance_phase_rad,
         StatorEnd::FlexibleCasing {
+            params: stator.params.clone(),
+            solver_cutoff_hz: stator.solver_cutoff_hz,
             casing: state_c,
             contacts,
         },

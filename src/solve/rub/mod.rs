@@ -328,11 +328,11 @@ pub fn simulate(scenario: &RubScenario) -> Result<RubRun, RubError> {
 /// [`RunEnd`]) instead of the scenario's start: a step of a speed sweep that
 /// follows one branch. The scenario's unbalance phase is replaced by the
 /// angle at which the earlier run's unbalance stood, so that the unbalance
-/// force turns on without a jump; the rotor and the stator must be those of
-/// the earlier run (a different stator kind, or a state of another size, is
-/// refused with [`RubError::InvalidParameter`]).
+/// force turns on without a jump; the rotor, the stator kind and the casing
+/// must be those of the earlier run (anything else is refused with
+/// [`RubError::InvalidParameter`]).
 pub fn simulate_from(scenario: &RubScenario, from: &RunEnd) -> Result<RubRun, RubError> {
-    from.check_stator(&scenario.stator)?;
+    from.check_fits(scenario)?;
     let continued = RubScenario {
         unbalance_phase_rad: from.unbalance_angle_rad,
         ..scenario.clone()
@@ -374,6 +374,7 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
                 Some(continuation::StatorEnd::FlexibleCasing {
                     casing: state,
                     contacts,
+                    ..
                 }) => {
                     if state.0.len() != casing.kept_modes {
                         return Err(continuation::mismatch(

@@ -126,6 +126,7 @@ pub(super) fn run(
         }
     }
     let end = RunEnd::new(
+        scenario.rotor.clone(),
         plant.system_state(&state, contact.force_n, t_end),
         plant.spin_rad_s * t_end + plant.unbalance_phase_rad,
         StatorEnd::RigidRing,
