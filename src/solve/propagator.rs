@@ -396,37 +396,28 @@ impl<const I: usize, const O: usize> ChainedStep<I, O> {
     /// The kept state ζ = η − w₁ b̃ u of the modal state `state`, whose
     /// step ended with the input `u`.
     pub fn deferred(&self, state: &ModalState, u: [f64; I]) -> ChainedState {
-        ChainedState(
-            self.modes
-                .iter()
-                .zip(&state.0)
-                .map(|(m, eta)| {
-                    let mut z = *eta;
-                    for (g, uj) in m.end.iter().zip(u) {
-                        z -= g * uj;
-                    }
-                    z
-                })
-                .collect(),
-        )
+        ChainedState(self.plus_end_input(&state.0, u, -1.0))
     }
 
     /// The modal state η = ζ + w₁ b̃ u of the kept state `zeta` whose step
     /// ended with the input `u` (the inverse of [`Self::deferred`]).
     pub fn undeferred(&self, zeta: &ChainedState, u: [f64; I]) -> ModalState {
-        ModalState(
-            self.modes
-                .iter()
-                .zip(&zeta.0)
-                .map(|(m, z)| {
-                    let mut eta = *z;
-                    for (g, uj) in m.end.iter().zip(u) {
-                        eta += g * uj;
-                    }
-                    eta
-                })
-                .collect(),
-        )
+        ModalState(self.plus_end_input(&zeta.0, u, 1.0))
+    }
+
+    /// `state` + `sign` · w₁ b̃ u.
+    fn plus_end_input(&self, state: &[c64], u: [f64; I], sign: f64) -> Vec<c64> {
+        self.modes
+            .iter()
+            .zip(state)
+            .map(|(m, s)| {
+                let mut z = *s;
+                for (g, uj) in m.end.iter().zip(u) {
+                    z += g * (sign * uj);
+                }
+                z
+            })
+            .collect()
     }
 
     /// Advance the kept state over one step whose start input is `u` (the
