@@ -23,53 +23,18 @@
 //! it does not reproduce, and V10, is in docs/calibration.md and the
 //! solver issue's closing notes, not asserted here.
 
-use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
-use rubgen::model::casing::CasingParams;
-use rubgen::model::rotor::Rotor;
-use rubgen::pipeline::{RunSummary, SpectralPeak};
-use rubgen::solve::rub::{
-    FlexibleCasing, Integration, Regime, RubScenario, Start, Stator, WhirlDirection, defaults,
-    simulate,
-};
+mod common_regimes;
 
-fn amplitude_near(peaks: &[SpectralPeak], freq_hz: f64) -> f64 {
-    peaks
-        .iter()
-        .filter(|p| (p.freq_hz - freq_hz).abs() < 0.5)
-        .map(|p| p.amp_m)
-        .fold(0.0, f64::max)
-}
+use common_regimes::{amplitude_near, largest_asynchronous, set_contact_stiffness, summary};
+use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
+use rubgen::model::rotor::Rotor;
+use rubgen::solve::rub::{
+    Integration, Regime, RubScenario, Start, Stator, WhirlDirection, defaults,
+};
 
 /// The default concentric flexible-casing scenario at `speed_hz`.
 fn concentric(speed_hz: f64, start: Start) -> RubScenario {
-    let params = CasingParams::default();
-    RubScenario {
-        rotor: Rotor::paper_default(),
-        disk_node: 0,
-        speed_hz,
-        unbalance_kgm: defaults::UNBALANCE_KGM,
-        unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing {
-            solver_cutoff_hz: params.cutoff_hz,
-            probe_node: 16,
-            params,
-            contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-            friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
-            geometry: ClearanceGeometry::concentric(),
-        }),
-        integration: Integration {
-            max_duration_s: 4.0,
-            start,
-            ..Integration::default()
-        },
-        breach_penetration_m: 0.010,
-    }
-}
-
-/// Run `scenario` and summarise its steady-state window.
-fn summary(scenario: &RubScenario) -> RunSummary {
-    let run = simulate(scenario).unwrap();
-    RunSummary::of(&run, scenario.integration.dt_s)
+    common_regimes::flexible(speed_hz, ClearanceGeometry::concentric(), start)
 }
 
 /// Paper section 3.2: below the first critical speed the orbit stays well
@@ -180,9 +145,7 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
 fn v9_70_hz_intermittent_rub_with_a_soft_contact() {
     let speed_hz = 70.0;
     let mut scenario = concentric(speed_hz, Start::Rest);
-    if let Stator::FlexibleCasing(c) = &mut scenario.stator {
-        c.contact_stiffness_n_per_m = 1e6;
-    }
+    set_contact_stiffness(&mut scenario, 1e6);
     scenario.breach_penetration_m = 0.05;
     // Quasi-periodic: the steady-state test never passes, so the run goes
     // to the end; the state has settled by 6 s (85.9 Hz at 4 s, 82.6 Hz at
@@ -215,20 +178,6 @@ fn v9_70_hz_intermittent_rub_with_a_soft_contact() {
         "{:?}",
         s.casing_peaks
     );
-}
-
-/// The largest rotor peak that is not a multiple of `speed_hz` (within
-/// 0.5 Hz).
-fn largest_asynchronous(peaks: &[SpectralPeak], speed_hz: f64) -> SpectralPeak {
-    let synchronous = |f: f64| {
-        let k = (f / speed_hz).round();
-        k >= 1.0 && (f - k * speed_hz).abs() < 0.5
-    };
-    *peaks
-        .iter()
-        .filter(|p| !synchronous(p.freq_hz))
-        .max_by(|a, b| a.amp_m.total_cmp(&b.amp_m))
-        .expect("a non-synchronous peak")
 }
 
 /// V11, paper section 3.5 (Figure 27): the rigid ring (massless, on an
