@@ -20,8 +20,9 @@
 //! branch, which a start from rest reaches, and so does a run-up (`sweep
 //! --continuation up`, the same 13.4 mm and force ratios 2.44 and 3.00;
 //! calibration study 7, `tests/cli_sweep.rs`). What the model gives on the rows
-//! it does not reproduce, and V10, is in docs/calibration.md and the
-//! solver issue's closing notes, not asserted here.
+//! it does not reproduce is in docs/calibration.md and the solver issue's
+//! closing notes, not asserted here; V10, the eccentric rows, is in
+//! `tests/rub_eccentric_regimes.rs`.
 
 mod common_regimes;
 

@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""Re-runs studies 1-7 of docs/calibration.md and prints their tables.
+"""Re-runs studies 1-8 of docs/calibration.md and prints their tables.
 
 Usage (from the repository root, after `cargo build --release`):
 
-    python3 docs/calibration/studies.py [path/to/rubgen] > tables.md
+    python3 docs/calibration/studies.py [path/to/rubgen] [--only N] > tables.md
 
 Each row of studies 1-6 is one `rubgen simulate --json` run of the flexible
 casing with its defaults, two runs at a time; study 7 is three `rubgen sweep
 --json` runs per case (every speed afresh, a run-up and a run-down with
-`--continuation`), one after another. Standard library only.
+`--continuation`), one after another; study 8 is 168 `simulate` runs of the
+eccentric casing. `--only N` runs study N alone. Standard library only.
 """
 import json
 import re
@@ -16,7 +17,10 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-RUBGEN = sys.argv[1] if len(sys.argv) > 1 else "target/release/rubgen"
+ARGS = sys.argv[1:]
+ONLY = ARGS[ARGS.index("--only") + 1] if "--only" in ARGS else None
+POSITIONAL = [a for i, a in enumerate(ARGS) if a != "--only" and (i == 0 or ARGS[i - 1] != "--only")]
+RUBGEN = POSITIONAL[0] if POSITIONAL else "target/release/rubgen"
 SPEEDS_HZ = [47, 60, 70, 80, 100]
 
 
@@ -109,7 +113,89 @@ def study7():
     print()
 
 
+def is_synchronous(f_hz, speed_hz):
+    k = round(f_hz / speed_hz)
+    return k >= 1 and abs(f_hz - k * speed_hz) < 0.5
+
+
+def is_third_order(f_hz, speed_hz):
+    k = round(3 * f_hz / speed_hz)
+    return k >= 1 and k % 3 != 0 and abs(f_hz - k * speed_hz / 3) < 0.3
+
+
+def paper_signature(speed_hz, d):
+    """Whether a study 8 run shows the paper's section 3.4 signature at its
+    speed (the V10 rows; the tests assert the first and the third):
+    55 Hz, a period-3 family (every off-harmonic rotor peak above 1 % of 1X
+    on the f/3 grid, at least two of them); 65 Hz, an off-synchronous
+    largest rotor peak; 75 Hz, contact over half the time and every off-harmonic rotor peak
+    below 5 % of 1X; 90 Hz, at least three off-harmonic rotor peaks above
+    5 % of 1X (a cluster)."""
+    if "breach" in d or d["regime"] == "no_rub":
+        return False
+    peaks = d["rotor_peaks"]
+    one_x = max((p["amp_m"] for p in peaks if abs(p["freq_hz"] - speed_hz) < 0.5), default=0.0)
+    if one_x == 0.0:
+        return speed_hz == 65 and not is_synchronous(peaks[0]["freq_hz"], speed_hz)
+    off = lambda floor: [p for p in peaks if p["amp_m"] >= floor * one_x
+                         and not is_synchronous(p["freq_hz"], speed_hz)]
+    if speed_hz == 55:
+        family = off(0.01)
+        return len(family) >= 2 and all(is_third_order(p["freq_hz"], speed_hz) for p in family)
+    if speed_hz == 65:
+        return not is_synchronous(peaks[0]["freq_hz"], speed_hz)
+    if speed_hz == 75:
+        return d["contact_fraction"] > 0.5 and not off(0.05)
+    return len(off(0.05)) >= 3
+
+
+def study8_cell(speed_hz, d):
+    """Periodicity, the largest off-harmonic rotor peak (Hz and % of 1X)
+    and a tick where the paper's signature shows."""
+    if "breach" in d:
+        return f"breach {d['breach']} s"
+    if d["regime"] == "no_rub":
+        return "no rub"
+    peaks = d["rotor_peaks"]
+    one_x = max((p["amp_m"] for p in peaks if abs(p["freq_hz"] - speed_hz) < 0.5), default=0.0)
+    off = [p for p in peaks if not is_synchronous(p["freq_hz"], speed_hz)]
+    label = d["periodicity_label"].replace("quasi-periodic", "qp").replace("irregular", "irr")
+    label = label.replace("period-", "p")
+    if not off:
+        largest = ""
+    elif one_x > 0.0:
+        largest = f" {off[0]['freq_hz']:.1f}:{100 * off[0]['amp_m'] / one_x:.0f}%"
+    else:
+        largest = f" {off[0]['freq_hz']:.1f}:{1e3 * off[0]['amp_m']:.1f} mm, no 1X"
+    return f"{label}{largest}{' ✓' if paper_signature(speed_hz, d) else ''}"
+
+
+def study8():
+    """The eccentric casing over contact stiffness and unbalance."""
+    speeds = [55, 65, 75, 90]
+    keys = []
+    for k in ["1e6", "2e6", "3e6", "3.5e6", "4e6", "5e6", "1e7"]:
+        for u in [0.1, 0.125, 0.15, 0.2, 0.25, 0.3]:
+            keys.append((k, u))
+    jobs = []
+    for k, u in keys:
+        for s in speeds:
+            args = runs(k, 0.02, u, "rest", s, eccentricity_m=0.005)
+            args[args.index("--duration-s") + 1] = "12"
+            jobs.append(args + ["--breach-penetration-m", "0.05"])
+    with ThreadPoolExecutor(2) as pool:
+        results = list(pool.map(simulate, jobs))
+    print("Study 8:")
+    for i, (k, u) in enumerate(keys):
+        cells = [study8_cell(s, results[4 * i + j]) for j, s in enumerate(speeds)]
+        print(f"| {k} | {u:g} | " + " | ".join(cells) + " |")
+    print()
+
+
 def main():
+    if ONLY is not None:
+        {"7": study7, "8": study8}.get(ONLY, lambda: sys.exit(f"--only {ONLY}: 7 or 8"))()
+        return
     jobs = []
     for mu in [0.02, 0.05, 0.1]:
         for u in [0.02, 0.05, 0.1, 0.25]:
@@ -150,6 +236,7 @@ def main():
                 print(row(key, d, peaks=5 if study == "4" else 3))
         print()
     study7()
+    study8()
 
 
 if __name__ == "__main__":
