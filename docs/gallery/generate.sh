@@ -21,21 +21,25 @@ rubgen=target/release/rubgen
 start=$SECONDS
 
 # Every paper case starts from rest and runs at most 4 s (the steady-state
-# detector usually stops it earlier): a start from rest follows the rubbing
-# branch above the first critical speed (docs/calibration.md, finding 5).
-common=(--start rest --duration-s 4)
+# detector usually stops it earlier; the two eccentric cases of V10 that are
+# reproduced need 8 and 6 s to settle): a start from rest follows the
+# rubbing branch above the first critical speed (docs/calibration.md,
+# finding 5).
+common=(--start rest)
 
 # name and flags of each case (paper sections 3.2, 3.4, 3.5).
 cases=(
-  "concentric-47    --speed-hz 47"
-  "concentric-70    --speed-hz 70"
-  "concentric-80    --speed-hz 80"
-  "concentric-100   --speed-hz 100"
-  "eccentric-55     --speed-hz 55 --eccentricity-m 0.005"
-  "eccentric-65     --speed-hz 65 --eccentricity-m 0.005"
-  "eccentric-75     --speed-hz 75 --eccentricity-m 0.005"
-  "eccentric-90     --speed-hz 90 --eccentricity-m 0.005"
-  "rigid-ring-70    --speed-hz 70 --model rigid-ring --ring-stiffness-n-per-m 1e8"
+  "concentric-47    --speed-hz 47 --duration-s 4"
+  "concentric-70    --speed-hz 70 --duration-s 4"
+  "concentric-80    --speed-hz 80 --duration-s 4"
+  "concentric-100   --speed-hz 100 --duration-s 4"
+  "eccentric-55     --speed-hz 55 --eccentricity-m 0.005 --duration-s 4"
+  "eccentric-65     --speed-hz 65 --eccentricity-m 0.005 --duration-s 4"
+  "eccentric-75     --speed-hz 75 --eccentricity-m 0.005 --duration-s 4"
+  "eccentric-90     --speed-hz 90 --eccentricity-m 0.005 --duration-s 4"
+  "eccentric-55-period-3 --speed-hz 55 --eccentricity-m 0.005 --contact-stiffness-n-per-m 3.5e6 --unbalance-kgm 0.15 --duration-s 8"
+  "eccentric-75-synchronous --speed-hz 75 --eccentricity-m 0.005 --unbalance-kgm 0.2 --duration-s 6"
+  "rigid-ring-70    --speed-hz 70 --model rigid-ring --ring-stiffness-n-per-m 1e8 --duration-s 4"
 )
 
 # Start "$@" in the background, first waiting for the oldest job while
@@ -65,7 +69,7 @@ for c in "${cases[@]}"; do
   limited simulate $c
 done
 finish
-"$rubgen" sweep --from-hz 20 --to-hz 110 --step-hz 2.5 "${common[@]}" \
+"$rubgen" sweep --from-hz 20 --to-hz 110 --step-hz 2.5 "${common[@]}" --duration-s 4 \
   --threads "$jobs_max" --out "$work/sweep.parquet" >"$work/sweep.txt"
 # The same range as a run-down from the contact-free orbit at 110 Hz (auto
 # start), each speed from the end of the one above: the other branch.
