@@ -26,7 +26,7 @@ mod common_regimes;
 use common_regimes::{amplitude_near, is_synchronous, set_contact_stiffness, summary};
 use rubgen::contact::ClearanceGeometry;
 use rubgen::pipeline::{RunSummary, SpectralPeak};
-use rubgen::solve::rub::{Periodicity, Regime, RubScenario, Start, WhirlDirection};
+use rubgen::solve::rub::{Periodicity, Regime, RubScenario, Start, WhirlDirection, defaults};
 
 /// The paper's offset: 15 mm and 5 mm gaps around a 10 mm mean clearance.
 const ECCENTRICITY_M: f64 = 0.005;
@@ -175,7 +175,7 @@ fn v10_75_hz_synchronous_harmonics() {
     let s = summary(&scenario(
         speed_hz,
         ClearanceGeometry::eccentric(ECCENTRICITY_M, 0.0),
-        rubgen::solve::rub::defaults::CONTACT_STIFFNESS_N_PER_M,
+        defaults::CONTACT_STIFFNESS_N_PER_M,
         0.2,
         6.0,
     ));

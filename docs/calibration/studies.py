@@ -123,6 +123,12 @@ def is_third_order(f_hz, speed_hz):
     return k >= 1 and k % 3 != 0 and abs(f_hz - k * speed_hz / 3) < 0.3
 
 
+def rotor_1x(d, speed_hz):
+    """The rotor's 1X amplitude, m (0 when 1X is not among its peaks)."""
+    return max((p["amp_m"] for p in d["rotor_peaks"] if abs(p["freq_hz"] - speed_hz) < 0.5),
+               default=0.0)
+
+
 def paper_signature(speed_hz, d):
     """Whether a study 8 run shows the paper's section 3.4 signature at its
     speed (the V10 rows; the tests assert the first and the third):
@@ -134,7 +140,7 @@ def paper_signature(speed_hz, d):
     if "breach" in d or d["regime"] == "no_rub":
         return False
     peaks = d["rotor_peaks"]
-    one_x = max((p["amp_m"] for p in peaks if abs(p["freq_hz"] - speed_hz) < 0.5), default=0.0)
+    one_x = rotor_1x(d, speed_hz)
     if one_x == 0.0:
         return speed_hz == 65 and not is_synchronous(peaks[0]["freq_hz"], speed_hz)
     off = lambda floor: [p for p in peaks if p["amp_m"] >= floor * one_x
@@ -157,7 +163,7 @@ def study8_cell(speed_hz, d):
     if d["regime"] == "no_rub":
         return "no rub"
     peaks = d["rotor_peaks"]
-    one_x = max((p["amp_m"] for p in peaks if abs(p["freq_hz"] - speed_hz) < 0.5), default=0.0)
+    one_x = rotor_1x(d, speed_hz)
     off = [p for p in peaks if not is_synchronous(p["freq_hz"], speed_hz)]
     label = d["periodicity_label"].replace("quasi-periodic", "qp").replace("irregular", "irr")
     label = label.replace("period-", "p")
