@@ -319,25 +319,48 @@ impl CasingPlant {
         velocity: &mut Vec<f64>,
     ) {
         let nb = 2 * self.nodes;
+        // The active nodes are mostly consecutive (a contact arc), so each
+        // row is copied as a few runs of columns rather than node by node.
+        let runs = consecutive_runs(active);
         for &i in active {
             for row in [2 * i, 2 * i + 1] {
                 let (u, v) = (
                     &self.end_displacement[row * nb..(row + 1) * nb],
                     &self.end_velocity[row * nb..(row + 1) * nb],
                 );
-                for &j in active {
-                    displacement.extend_from_slice(&u[2 * j..2 * j + 2]);
-                    velocity.extend_from_slice(&v[2 * j..2 * j + 2]);
+                for &(first, len) in &runs {
+                    displacement.extend_from_slice(&u[2 * first..2 * (first + len)]);
+                    velocity.extend_from_slice(&v[2 * first..2 * (first + len)]);
                 }
             }
         }
     }
 }
 
+/// `nodes` as runs of consecutive indices, (first, length), in order:
+/// [3, 4, 5, 9, 10] gives [(3, 3), (9, 2)].
+fn consecutive_runs(nodes: &[usize]) -> Vec<(usize, usize)> {
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for &j in nodes {
+        match runs.last_mut() {
+            Some((first, len)) if *first + *len == j => *len += 1,
+            _ => runs.push((j, 1)),
+        }
+    }
+    runs
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::casing::{CasingParams, reduced_casing};
+
+    #[test]
+    fn consecutive_runs_split_where_the_index_jumps() {
+        assert_eq!(consecutive_runs(&[3, 4, 5, 9, 10]), vec![(3, 3), (9, 2)]);
+        assert_eq!(consecutive_runs(&[7, 6]), vec![(7, 1), (6, 1)]);
+        assert_eq!(consecutive_runs(&[]), vec![]);
+    }
 
     /// The default casing hit by a sequence of rub-like forces on a few
     /// neighbouring nodes (a travelling contact arc), stepped at 1e-4 s.
