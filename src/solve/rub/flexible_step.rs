@@ -253,10 +253,16 @@ struct Scratch {
 
 impl<'a> ActiveSet<'a> {
     fn new(preds: &'a [NodePrediction], coupling: &'a Coupling) -> Self {
+        let n = preds.len();
         ActiveSet {
             preds,
             coupling,
-            scratch: RefCell::new(Scratch::default()),
+            // (sized once: the evaluations fill them several times a step)
+            scratch: RefCell::new(Scratch {
+                positions_of: Vec::with_capacity(2 * n),
+                positions: Vec::with_capacity(n),
+                ends: Vec::with_capacity(n),
+            }),
         }
     }
 }
