@@ -23,7 +23,7 @@
 use super::RubError;
 use crate::model::casing::ReducedCasing;
 use crate::model::casing::linalg::sym_generalized_eigen;
-use crate::solve::dot::dot;
+use crate::solve::dot::{dot, dot2};
 use crate::solve::propagator::{ModalState, Propagator, PropagatorError, SingleMode};
 use faer::{Mat, c64};
 
@@ -234,12 +234,14 @@ impl CasingPlant {
 
     /// Modal (dynamic) displacement of node i, m.
     pub fn modal_displacement(&self, out: &ModalOutputs, i: usize) -> [f64; 2] {
+        let (x, y) = self.node_shapes(i);
+        dot2(x, y, &out.displacement)
+    }
+
+    /// The kept mode shapes of node i's x and y DOFs.
+    fn node_shapes(&self, i: usize) -> (&[f64], &[f64]) {
         let nk = self.kept_modes;
-        let row = |r: usize| &self.shapes[r * nk..(r + 1) * nk];
-        [
-            dot(row(2 * i), &out.displacement),
-            dot(row(2 * i + 1), &out.displacement),
-        ]
+        self.shapes[2 * i * nk..(2 * i + 2) * nk].split_at(nk)
     }
 
     /// A bound on the modal displacement of every ring node, m:
@@ -258,12 +260,8 @@ impl CasingPlant {
 
     /// Velocity of node i, m/s.
     pub fn velocity(&self, out: &ModalOutputs, i: usize) -> [f64; 2] {
-        let nk = self.kept_modes;
-        let row = |r: usize| &self.shapes[r * nk..(r + 1) * nk];
-        [
-            dot(row(2 * i), &out.velocity),
-            dot(row(2 * i + 1), &out.velocity),
-        ]
+        let (x, y) = self.node_shapes(i);
+        dot2(x, y, &out.velocity)
     }
 
     /// Residual (quasi-static) displacement of node i under ring forces
