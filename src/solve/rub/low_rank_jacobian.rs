@@ -57,12 +57,15 @@ impl LowRankJacobian {
         let n = dyads.len();
         let dofs = 2 * n;
         debug_assert_eq!(casing.len(), dofs * dofs);
-        let mut w = vec![0.0; n * dofs];
-        let mut p = vec![[0.0; 2]; n];
+        let mut w = Vec::with_capacity(n * dofs);
+        let mut p = Vec::with_capacity(n);
         for (l, dyad) in dyads.iter().enumerate() {
-            let Some((pl, q)) = *dyad else { continue };
-            p[l] = pl;
-            let row = &mut w[l * dofs..(l + 1) * dofs];
+            let Some((pl, q)) = *dyad else {
+                p.push([0.0; 2]);
+                w.resize(w.len() + dofs, 0.0);
+                continue;
+            };
+            p.push(pl);
             let (c0, c1) = (
                 &casing[2 * l * dofs..(2 * l + 1) * dofs],
                 &casing[(2 * l + 1) * dofs..(2 * l + 2) * dofs],
@@ -71,11 +74,13 @@ impl LowRankJacobian {
                 q[0] * disk[0][0] + q[1] * disk[1][0],
                 q[0] * disk[0][1] + q[1] * disk[1][1],
             ];
-            // (column pairs: one node's x and y columns at a time)
-            let cols = c0.chunks_exact(2).zip(c1.chunks_exact(2));
-            for (v, (a, b)) in row.chunks_exact_mut(2).zip(cols) {
-                v[0] = q[0] * a[0] + q[1] * b[0] + disk_q[0];
-                v[1] = q[0] * a[1] + q[1] * b[1] + disk_q[1];
+            // Row l of Qᵀ C: the casing part in one pass, then the disk
+            // block on each column pair (one node's x and y columns).
+            let start = w.len();
+            w.extend(c0.iter().zip(c1).map(|(a, b)| q[0] * a + q[1] * b));
+            for v in w[start..].chunks_exact_mut(2) {
+                v[0] += disk_q[0];
+                v[1] += disk_q[1];
             }
         }
         let mut m = Vec::with_capacity(n * n);
