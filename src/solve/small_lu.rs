@@ -54,18 +54,17 @@ impl SmallLu {
                 return;
             }
             if pivot_row != k {
-                for j in 0..n {
-                    self.lu.swap(k * n + j, pivot_row * n + j);
-                }
+                let (above, from_pivot) = self.lu.split_at_mut(pivot_row * n);
+                above[k * n..(k + 1) * n].swap_with_slice(&mut from_pivot[..n]);
                 self.swaps[k] = pivot_row;
             }
             let (upper, lower) = self.lu.split_at_mut((k + 1) * n);
-            let row_k = &upper[k * n..];
+            let row_k = &upper[k * n + k + 1..];
             for row_i in lower.chunks_exact_mut(n) {
                 let l = row_i[k] / pivot;
                 row_i[k] = l;
                 if l != 0.0 {
-                    for (a, u) in row_i[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
+                    for (a, u) in row_i[k + 1..].iter_mut().zip(row_k) {
                         *a -= l * u;
                     }
                 }
