@@ -280,19 +280,29 @@ impl CasingPlant {
 
     /// Σ_l ∂u_i,end/∂f_{active[l]},end · x_l: the end-of-step displacement of
     /// node i under end-of-step ring forces x (x[2l..2l+2] on node
-    /// `active[l]`). Four independent partial sums (x and y components of
-    /// both rows), so the loop is not one chain of dependent additions.
-    pub fn end_displacement_response(&self, i: usize, active: &[usize], x: &[f64]) -> [f64; 2] {
+    /// `active[l]`, the set given as its [`NodeRuns`]). Four independent
+    /// partial sums (x and y components of both rows), so the loop is not
+    /// one chain of dependent additions; within a run the columns are
+    /// contiguous.
+    pub fn end_displacement_response(&self, i: usize, active: &NodeRuns, x: &[f64]) -> [f64; 2] {
         let nb = 2 * self.nodes;
         let r0 = &self.end_displacement[2 * i * nb..(2 * i + 1) * nb];
         let r1 = &self.end_displacement[(2 * i + 1) * nb..(2 * i + 2) * nb];
         let mut acc = [0.0; 4];
-        for (&j, xl) in active.iter().zip(x.chunks_exact(2)) {
-            let (a, b) = (&r0[2 * j..2 * j + 2], &r1[2 * j..2 * j + 2]);
-            acc[0] += a[0] * xl[0];
-            acc[1] += a[1] * xl[1];
-            acc[2] += b[0] * xl[0];
-            acc[3] += b[1] * xl[1];
+        for &(first, offset, len) in &active.0 {
+            let columns = 2 * first..2 * (first + len);
+            let (a, b) = (&r0[columns.clone()], &r1[columns]);
+            let xs = &x[2 * offset..2 * (offset + len)];
+            for ((a, b), xl) in a
+                .chunks_exact(2)
+                .zip(b.chunks_exact(2))
+                .zip(xs.chunks_exact(2))
+            {
+                acc[0] += a[0] * xl[0];
+                acc[1] += a[1] * xl[1];
+                acc[2] += b[0] * xl[0];
+                acc[3] += b[1] * xl[1];
+            }
         }
         [acc[0] + acc[1], acc[2] + acc[3]]
     }
@@ -319,14 +329,14 @@ impl CasingPlant {
         let nb = 2 * self.nodes;
         // The active nodes are mostly consecutive (a contact arc), so each
         // row is copied as a few runs of columns rather than node by node.
-        let runs = consecutive_runs(active);
+        let runs = NodeRuns::of(active);
         for &i in active {
             for row in [2 * i, 2 * i + 1] {
                 let (u, v) = (
                     &self.end_displacement[row * nb..(row + 1) * nb],
                     &self.end_velocity[row * nb..(row + 1) * nb],
                 );
-                for &(first, len) in &runs {
+                for &(first, _, len) in &runs.0 {
                     displacement.extend_from_slice(&u[2 * first..2 * (first + len)]);
                     velocity.extend_from_slice(&v[2 * first..2 * (first + len)]);
                 }
@@ -335,17 +345,25 @@ impl CasingPlant {
     }
 }
 
-/// `nodes` as runs of consecutive indices, (first, length), in order:
-/// [3, 4, 5, 9, 10] gives [(3, 3), (9, 2)].
-fn consecutive_runs(nodes: &[usize]) -> Vec<(usize, usize)> {
-    let mut runs: Vec<(usize, usize)> = Vec::new();
-    for &j in nodes {
-        match runs.last_mut() {
-            Some((first, len)) if *first + *len == j => *len += 1,
-            _ => runs.push((j, 1)),
+/// A set of ring nodes as runs of consecutive indices, in the set's order:
+/// (first node, its position in the set, length). A contact arc is one run,
+/// or two where it crosses node 0 or grew at its trailing end:
+/// [3, 4, 5, 9, 10] is (3, 0, 3), (9, 3, 2).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct NodeRuns(Vec<(usize, usize, usize)>);
+
+impl NodeRuns {
+    /// The runs of `nodes`.
+    pub fn of(nodes: &[usize]) -> Self {
+        let mut runs: Vec<(usize, usize, usize)> = Vec::new();
+        for (position, &j) in nodes.iter().enumerate() {
+            match runs.last_mut() {
+                Some((first, _, len)) if *first + *len == j => *len += 1,
+                _ => runs.push((j, position, 1)),
+            }
         }
+        NodeRuns(runs)
     }
-    runs
 }
 
 #[cfg(test)]
@@ -354,10 +372,11 @@ mod tests {
     use crate::model::casing::{CasingParams, reduced_casing};
 
     #[test]
-    fn consecutive_runs_split_where_the_index_jumps() {
-        assert_eq!(consecutive_runs(&[3, 4, 5, 9, 10]), vec![(3, 3), (9, 2)]);
-        assert_eq!(consecutive_runs(&[7, 6]), vec![(7, 1), (6, 1)]);
-        assert_eq!(consecutive_runs(&[]), vec![]);
+    fn node_runs_split_where_the_index_jumps() {
+        let runs = |n: &[usize]| NodeRuns::of(n).0;
+        assert_eq!(runs(&[3, 4, 5, 9, 10]), vec![(3, 0, 3), (9, 3, 2)]);
+        assert_eq!(runs(&[7, 6]), vec![(7, 0, 1), (6, 1, 1)]);
+        assert_eq!(runs(&[]), vec![]);
     }
 
     /// The default casing hit by a sequence of rub-like forces on a few
@@ -426,7 +445,7 @@ mod tests {
         let largest_x = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let bound = std::f64::consts::SQRT_2 * plant.end_displacement_row_sum_max * largest_x;
         for i in 0..plant.nodes {
-            let u = plant.end_displacement_response(i, &active, &x);
+            let u = plant.end_displacement_response(i, &NodeRuns::of(&active), &x);
             assert!((u[0] * u[0] + u[1] * u[1]).sqrt() <= bound);
         }
     }

@@ -3,7 +3,7 @@
 //! the end of the step (paper eqs. 1–6 with the disk and the casing both
 //! responding to the forces within the step).
 
-use super::casing_plant::{CasingPlant, ModalOutputs};
+use super::casing_plant::{CasingPlant, ModalOutputs, NodeRuns};
 use super::continuation::StatorEnd;
 use super::low_rank_jacobian::LowRankJacobian;
 use super::newton::{self, ChordJacobian, DenseLu};
@@ -62,10 +62,10 @@ impl Step<'_> {
         y
     }
 
-    /// End-of-step position of node `p` when the active nodes carry the
-    /// disk forces `x` (node l's force on the disk is x[2l..2l+2]; the ring
-    /// feels the opposite).
-    fn node_position_with(&self, p: &NodePrediction, active: &[usize], x: &[f64]) -> [f64; 2] {
+    /// End-of-step position of node `p` when the active nodes (given as
+    /// their runs) carry the disk forces `x` (node l's force on the disk is
+    /// x[2l..2l+2]; the ring feels the opposite).
+    fn node_position_with(&self, p: &NodePrediction, active: &NodeRuns, x: &[f64]) -> [f64; 2] {
         let du = self.casing.end_displacement_response(p.node, active, x);
         let n0 = self.casing.nominal_m[p.node];
         [
@@ -556,7 +556,7 @@ fn check_search(
     solved: &CandidateSolve,
     state: &ContactState,
 ) {
-    let (active, x) = (&solved.active, &solved.x);
+    let (active, x) = (&NodeRuns::of(&solved.active), &solved.x);
     let centre = [y[0], y[1]];
     let mut largest_m = f64::NEG_INFINITY;
     for i in 0..step.casing.nodes {
@@ -709,6 +709,7 @@ fn nearest_far_nodes(
     if nearest_far_m > below_m {
         return Vec::new();
     }
+    let active = NodeRuns::of(&solved.active);
     (0..step.casing.nodes)
         .filter(|&i| !is_near[i] && nominal_m(i) <= below_m)
         .map(|i| {
@@ -717,7 +718,7 @@ fn nearest_far_nodes(
                 displacement_m: step.casing.modal_displacement(out, i),
                 velocity_m_per_s: [f64::NAN; 2],
             };
-            (i, step.node_position_with(&p, &solved.active, &solved.x))
+            (i, step.node_position_with(&p, &active, &solved.x))
         })
         .collect()
 }
@@ -906,11 +907,12 @@ fn candidate_ends(
     x: &[f64],
     known: &[(usize, [f64; 2])],
 ) -> Vec<(usize, [f64; 2])> {
+    let runs = NodeRuns::of(active);
     preds
         .iter()
         .map(|p| match known.iter().find(|k| k.0 == p.node) {
             Some(&k) => k,
-            None => (p.node, step.node_position_with(p, active, x)),
+            None => (p.node, step.node_position_with(p, &runs, x)),
         })
         .collect()
 }
