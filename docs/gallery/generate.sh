@@ -22,7 +22,8 @@ start=$SECONDS
 
 # Every paper case starts from rest and runs at most 4 s (the steady-state
 # detector usually stops it earlier; the two eccentric cases of V10 that are
-# reproduced need 8 and 6 s to settle): a start from rest follows the
+# reproduced need 8 and 6 s to settle, the rigid ring's whirl of V11 about
+# 20 s): a start from rest follows the
 # rubbing branch above the first critical speed (docs/calibration.md,
 # finding 5).
 common=(--start rest)
@@ -40,6 +41,7 @@ cases=(
   "eccentric-55-period-3 --speed-hz 55 --eccentricity-m 0.005 --contact-stiffness-n-per-m 3.5e6 --unbalance-kgm 0.15 --duration-s 8"
   "eccentric-75-synchronous --speed-hz 75 --eccentricity-m 0.005 --unbalance-kgm 0.2 --duration-s 6"
   "rigid-ring-70    --speed-hz 70 --model rigid-ring --ring-stiffness-n-per-m 1e8 --duration-s 4"
+  "rigid-ring-70-v11 --speed-hz 70 --model rigid-ring --breach-penetration-m 0.05 --duration-s 30"
 )
 
 # Start "$@" in the background, first waiting for the oldest job while
