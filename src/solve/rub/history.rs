@@ -56,6 +56,26 @@ pub struct Sample {
 }
 
 impl History {
+    /// An empty history with room for `samples` rows in every column.
+    pub fn with_capacity(samples: usize) -> Self {
+        History {
+            time_s: Vec::with_capacity(samples),
+            disk_x_m: Vec::with_capacity(samples),
+            disk_y_m: Vec::with_capacity(samples),
+            disk_vx_m_per_s: Vec::with_capacity(samples),
+            disk_vy_m_per_s: Vec::with_capacity(samples),
+            casing_x_m: Vec::with_capacity(samples),
+            casing_y_m: Vec::with_capacity(samples),
+            rub_fx_n: Vec::with_capacity(samples),
+            rub_fy_n: Vec::with_capacity(samples),
+            normal_force_n: Vec::with_capacity(samples),
+            unbalance_fx_n: Vec::with_capacity(samples),
+            unbalance_fy_n: Vec::with_capacity(samples),
+            penetration_m: Vec::with_capacity(samples),
+            nodes_in_contact: Vec::with_capacity(samples),
+        }
+    }
+
     /// Append one sample.
     pub fn push(&mut self, s: &Sample) {
         self.time_s.push(s.time_s);

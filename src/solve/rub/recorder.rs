@@ -5,6 +5,14 @@ use super::{
     History, RubError, RubRun, RubScenario, RunClock, RunEnd, RunStats, Sample, ground_truth,
 };
 
+/// Samples reserved up front, at most (26 s at the default step): the
+/// columns are written once per step, and growing them by doubling cost the
+/// rigid ring 4 % of its stepping instructions in copies. Longer runs grow
+/// beyond it as usual; the part of the reservation a run that stops at
+/// steady state leaves unused is address space, not memory (pages are
+/// committed when first written).
+const RESERVED_SAMPLES: usize = 1 << 18;
+
 /// History, diagnostics and the run clock of one simulation.
 pub(crate) struct Recorder {
     pub(crate) history: History,
@@ -16,7 +24,9 @@ pub(crate) struct Recorder {
 impl Recorder {
     /// Start recording with the initial sample.
     pub(crate) fn new(scenario: &RubScenario, initial: &Sample) -> Self {
-        let mut history = History::default();
+        let i = &scenario.integration;
+        let steps = (i.max_duration_s / i.dt_s).ceil() as usize;
+        let mut history = History::with_capacity(steps.min(RESERVED_SAMPLES) + 1);
         history.push(initial);
         Recorder {
             history,
