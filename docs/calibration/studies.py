@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Re-runs studies 1-8 of docs/calibration.md and prints their tables.
+"""Re-runs studies 1-9 of docs/calibration.md and prints their tables.
 
 Usage (from the repository root, after `cargo build --release`):
 
@@ -9,7 +9,8 @@ Each row of studies 1-6 is one `rubgen simulate --json` run of the flexible
 casing with its defaults, two runs at a time; study 7 is three `rubgen sweep
 --json` runs per case (every speed afresh, a run-up and a run-down with
 `--continuation`), one after another; study 8 is 168 `simulate` runs of the
-eccentric casing. `--only N` runs study N alone. Standard library only.
+eccentric casing; study 9 is 75 run-up sweeps (`--continuation up`), two
+at a time. `--only N` runs study N alone. Standard library only.
 """
 import json
 import re
@@ -71,10 +72,11 @@ def runs(contact_stiffness, mu, u, start, speed_hz, eccentricity_m=0.0):
     ]
 
 
-def sweep(args, direction=None):
-    """The per-speed entries of one `rubgen sweep --json`, speed order."""
+def sweep(args, direction=None, tag="study7"):
+    """The per-speed entries of one `rubgen sweep --json`, speed order
+    (`tag` names its output file, unique per concurrent sweep)."""
     cont = ["--continuation", direction] if direction else []
-    out = f"/tmp/rubgen-study7-{direction or 'fresh'}.parquet"
+    out = f"/tmp/rubgen-{tag}-{direction or 'fresh'}.parquet"
     p = subprocess.run(
         [RUBGEN, "sweep", *args, *cont, "--out", out, "--json"], capture_output=True, text=True
     )
@@ -198,9 +200,82 @@ def study8():
     print()
 
 
+PAPER_BAND_HZ = (76.0, 83.0)
+
+
+def in_paper_band(f_hz):
+    return PAPER_BAND_HZ[0] <= f_hz <= PAPER_BAND_HZ[1]
+
+
+def v9_signature(speed_hz, d):
+    """Whether a run shows the paper's section 3.2 signature at its speed
+    (the V9 rows), with the paper's asynchronous frequencies read as the
+    76-83 Hz band: 70 Hz, intermittent contact with an off-harmonic rotor
+    peak in the band above a tenth of 1X; 80 Hz, continuous contact, 1X the
+    largest rotor peak and an off-harmonic one in the band above 5 % of it;
+    100 Hz, the largest rotor peak off-harmonic and in the band, with the
+    rub force above the unbalance force."""
+    if d["regime"] == "no_rub":
+        return False
+    peaks, one_x = d["rotor_peaks"], rotor_1x(d, speed_hz)
+    band = [p for p in peaks if in_paper_band(p["freq_hz"])
+            and not is_synchronous(p["freq_hz"], speed_hz)]
+    if speed_hz == 70:
+        return d["contact_fraction"] < 1.0 and any(p["amp_m"] >= 0.1 * one_x for p in band)
+    if speed_hz == 80:
+        return (d["contact_fraction"] >= 0.99 and one_x > 0.0 and peaks[0]["amp_m"] == one_x
+                and any(p["amp_m"] >= 0.05 * one_x for p in band))
+    return (bool(band) and peaks[0] is band[0]
+            and d["rub_to_unbalance_force_ratio"] > 1.0)
+
+
+def study9_cell(entry):
+    """Contact fraction, whirl, the largest off-harmonic rotor peak (Hz and
+    % of 1X, or mm when 1X is not among the peaks) and a tick where the
+    paper's V9 signature shows."""
+    speed_hz = entry["speed_hz"]
+    if entry["status"] != "ok":
+        return "breach" if "breach" in entry["failure"] else entry["failure"]
+    d = entry["summary"]
+    if d["regime"] == "no_rub":
+        return "no rub"
+    one_x = rotor_1x(d, speed_hz)
+    off = [p for p in d["rotor_peaks"] if not is_synchronous(p["freq_hz"], speed_hz)]
+    if not off:
+        largest = " sync"
+    elif one_x > 0.0:
+        largest = f" {off[0]['freq_hz']:.1f}:{100 * off[0]['amp_m'] / one_x:.0f}%"
+    else:
+        largest = f" {off[0]['freq_hz']:.1f}:{1e3 * off[0]['amp_m']:.1f} mm, no 1X"
+    tick = " ✓" if v9_signature(speed_hz, d) else ""
+    return f"{d['contact_fraction']:.2f} {d['whirl_direction'][0]}{largest}{tick}"
+
+
+def study9():
+    """Run-ups (the rubbing branch, study 7) over contact stiffness,
+    friction and unbalance: the V9 rows at 70, 80 and 100 Hz."""
+    keys = [(k, mu, u) for u in [0.15, 0.2, 0.25]
+            for k in ["1e6", "1.5e6", "2e6", "3e6", "5e6"]
+            for mu in [0.01, 0.015, 0.02, 0.025, 0.03]]
+    def one(key):
+        k, mu, u = key
+        args = ["--from-hz", "40", "--to-hz", "100", "--step-hz", "5",
+                "--contact-stiffness-n-per-m", k, "--friction", str(mu),
+                "--unbalance-kgm", str(u), "--breach-penetration-m", "0.05"]
+        return {e["speed_hz"]: e for e in sweep(args, "up", tag=f"{k}-{mu}-{u}")}
+    with ThreadPoolExecutor(2) as pool:
+        results = list(pool.map(one, keys))
+    print("Study 9:")
+    for (k, mu, u), by_speed in zip(keys, results):
+        cells = [study9_cell(by_speed[s]) for s in (70.0, 80.0, 100.0)]
+        print(f"| {u:g} | {k} | {mu:g} | " + " | ".join(cells) + " |")
+    print()
+
+
 def main():
     if ONLY is not None:
-        {"7": study7, "8": study8}.get(ONLY, lambda: sys.exit(f"--only {ONLY}: 7 or 8"))()
+        {"7": study7, "8": study8, "9": study9}.get(
+            ONLY, lambda: sys.exit(f"--only {ONLY}: 7, 8 or 9"))()
         return
     jobs = []
     for mu in [0.02, 0.05, 0.1]:
@@ -243,6 +318,7 @@ def main():
         print()
     study7()
     study8()
+    study9()
 
 
 if __name__ == "__main__":
