@@ -221,7 +221,8 @@ def v9_signature(speed_hz, d):
     band = [p for p in peaks if in_paper_band(p["freq_hz"])
             and not is_synchronous(p["freq_hz"], speed_hz)]
     if speed_hz == 70:
-        return d["contact_fraction"] < 1.0 and any(p["amp_m"] >= 0.1 * one_x for p in band)
+        return (d["contact_fraction"] < 1.0 and one_x > 0.0
+                and any(p["amp_m"] >= 0.1 * one_x for p in band))
     if speed_hz == 80:
         return (d["contact_fraction"] >= 0.99 and one_x > 0.0 and peaks[0]["amp_m"] == one_x
                 and any(p["amp_m"] >= 0.05 * one_x for p in band))
