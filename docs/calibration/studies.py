@@ -157,6 +157,19 @@ def paper_signature(speed_hz, d):
     return len(off(0.05)) >= 3
 
 
+def largest_off_harmonic(d, speed_hz, none):
+    """The largest off-harmonic rotor peak as " Hz:% of 1X" (" Hz:mm, no 1X"
+    when 1X is not among the peaks), or `none` when every peak is a
+    harmonic."""
+    one_x = rotor_1x(d, speed_hz)
+    off = [p for p in d["rotor_peaks"] if not is_synchronous(p["freq_hz"], speed_hz)]
+    if not off:
+        return none
+    if one_x > 0.0:
+        return f" {off[0]['freq_hz']:.1f}:{100 * off[0]['amp_m'] / one_x:.0f}%"
+    return f" {off[0]['freq_hz']:.1f}:{1e3 * off[0]['amp_m']:.1f} mm, no 1X"
+
+
 def study8_cell(speed_hz, d):
     """Periodicity, the largest off-harmonic rotor peak (Hz and % of 1X)
     and a tick where the paper's signature shows."""
@@ -164,17 +177,9 @@ def study8_cell(speed_hz, d):
         return f"breach {d['breach']} s"
     if d["regime"] == "no_rub":
         return "no rub"
-    peaks = d["rotor_peaks"]
-    one_x = rotor_1x(d, speed_hz)
-    off = [p for p in peaks if not is_synchronous(p["freq_hz"], speed_hz)]
     label = d["periodicity_label"].replace("quasi-periodic", "qp").replace("irregular", "irr")
     label = label.replace("period-", "p")
-    if not off:
-        largest = ""
-    elif one_x > 0.0:
-        largest = f" {off[0]['freq_hz']:.1f}:{100 * off[0]['amp_m'] / one_x:.0f}%"
-    else:
-        largest = f" {off[0]['freq_hz']:.1f}:{1e3 * off[0]['amp_m']:.1f} mm, no 1X"
+    largest = largest_off_harmonic(d, speed_hz, none="")
     return f"{label}{largest}{' ✓' if paper_signature(speed_hz, d) else ''}"
 
 
@@ -240,14 +245,7 @@ def study9_cell(entry):
     d = entry["summary"]
     if d["regime"] == "no_rub":
         return "no rub"
-    one_x = rotor_1x(d, speed_hz)
-    off = [p for p in d["rotor_peaks"] if not is_synchronous(p["freq_hz"], speed_hz)]
-    if not off:
-        largest = " sync"
-    elif one_x > 0.0:
-        largest = f" {off[0]['freq_hz']:.1f}:{100 * off[0]['amp_m'] / one_x:.0f}%"
-    else:
-        largest = f" {off[0]['freq_hz']:.1f}:{1e3 * off[0]['amp_m']:.1f} mm, no 1X"
+    largest = largest_off_harmonic(d, speed_hz, none=" sync")
     tick = " ✓" if v9_signature(speed_hz, d) else ""
     return f"{d['contact_fraction']:.2f} {d['whirl_direction'][0]}{largest}{tick}"
 
