@@ -19,30 +19,21 @@ use rubgen::solve::rub::{
 use std::time::Instant;
 
 fn case(speed_hz: f64, unbalance_kgm: f64, dt_s: f64, settle_s: f64) -> RubScenario {
-    let rotor = Rotor::paper_default();
-    let disk = rotor.disks[0];
-    let params = CasingParams::default();
-    let clearance_m = params.inner_radius_m - disk.radius_m;
-    RubScenario {
-        disk_node: disk.node,
-        rotor,
-        speed_hz,
-        unbalance_kgm,
-        unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing::with_defaults(
-            params,
-            0.02,
-            ClearanceGeometry::concentric(),
-        )),
-        integration: Integration {
+    let casing = Stator::FlexibleCasing(FlexibleCasing::with_defaults(
+        CasingParams::default(),
+        0.02,
+        ClearanceGeometry::concentric(),
+    ));
+    RubScenario::builder(Rotor::paper_default(), casing, speed_hz)
+        .unbalance_kgm(unbalance_kgm)
+        .integration(Integration {
             dt_s,
             min_settle_s: settle_s,
             max_duration_s: settle_s + 4.0,
             start: Start::LinearSteadyState,
             ..Integration::default()
-        },
-        breach_penetration_m: clearance_m,
-    }
+        })
+        .build()
 }
 
 fn main() {

@@ -7,18 +7,29 @@
 //! Constraint", Aerospace 2026, 13, 298; `DESIGN.md` is the technical
 //! reference.
 //!
-//! This crate is the model and its solvers:
+//! This crate is the model, its solvers and the dataset pipeline; data
+//! flows down this list:
 //!
 //! * [`model`] — the linear structures: the rotor ([`model::rotor`]:
 //!   Timoshenko shaft elements with gyroscopic terms, rigid disks, linear
 //!   bearings, assembly of M, C, G, K, the paper's default rotor, TOML
-//!   descriptions);
+//!   descriptions) and the flexible casing ([`model::casing`]: shell
+//!   elements, mesh, modal reduction with exact static compliance at the
+//!   rub ring);
+//! * [`contact`] — the rub-impact laws: the paper's multi-node law on the
+//!   casing ring, the rigid ring on an elastic support, Coulomb friction,
+//!   concentric or eccentric clearance;
 //! * [`solve`] — complex modes of the damped gyroscopic rotor, Campbell
-//!   diagrams with mode tracking, critical speeds, and the frequency-domain
-//!   unbalance response;
+//!   diagrams with mode tracking, critical speeds, the frequency-domain
+//!   unbalance response, and the coupled rub simulation ([`solve::rub`]:
+//!   a [`solve::rub::RubScenario`] in, a run with its ground truth out);
+//! * [`pipeline`] — from runs to the numbers users read: a run's spectral
+//!   peaks and summary, and the `generate` driver (recipe → scenarios →
+//!   simulate → sensors → features → labelled rows);
+//! * [`io`] — Parquet written atomically, and rubgen's tables read back;
 //! * [`indicator_bench`] — ROC AUC and best-threshold balanced accuracy of
 //!   every indicator of a generated dataset per regime and noise level
-//!   (`rubgen bench-indicators`).
+//!   (`rubgen bench-indicators`);
 //! * [`plot`] — pictures (PNG, SVG) of runs, sweeps and Campbell diagrams.
 //!
 //! Sibling crates: `rubgen-features` (indicators computed from plain sample
@@ -50,6 +61,36 @@
 //! // Above the first critical speed the disk whirls forward, circularly.
 //! assert!(r[0].backward_amp_m < 1e-9 * r[0].forward_amp_m);
 //! println!("disk whirl radius at 70 Hz: {:.2} mm", 1e3 * r[0].forward_amp_m);
+//! ```
+
+//!
+//! ## Example: one rub scenario
+//!
+//! A scenario has one constructor, [`solve::rub::RubScenario::builder`],
+//! which sets the documented defaults (the rotor's first disk rubs, the
+//! default unbalance, the breach bound at the clearance, the default
+//! integration); everything else is a builder call.
+//!
+//! ```
+//! use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
+//! use rubgen::model::rotor::Rotor;
+//! use rubgen::solve::rub::{Integration, Regime, RubScenario, Stator, simulate};
+//!
+//! let ring = Stator::RigidRing(RigidRing {
+//!     stiffness_n_per_m: 1e8,
+//!     clearance_m: 0.010,
+//!     friction: Friction::coulomb(0.02),
+//!     geometry: ClearanceGeometry::concentric(),
+//! });
+//! let scenario = RubScenario::builder(Rotor::paper_default(), ring, 30.0)
+//!     .unbalance_kgm(0.1)
+//!     .integration(Integration::up_to(2.0))
+//!     .build();
+//! let run = simulate(&scenario).unwrap();
+//! // Well below the first critical speed (48.1 Hz) the 0.1 kg·m orbit
+//! // stays inside the 10 mm clearance: no rub.
+//! assert_eq!(run.truth.regime, Regime::NoRub);
+//! assert!(run.truth.max_whirl_radius_m < 0.010);
 //! ```
 
 pub mod contact;

@@ -47,7 +47,7 @@ fn exits_2_naming(args: &[&str], needle: &str) {
 fn simulate_bad_input_exits_2_and_writes_nothing() {
     let d = tmp_dir("bad");
     let out = d.join("run.parquet");
-    let cases: [(&[&str], &str); 14] = [
+    let cases: [(&[&str], &str); 15] = [
         (&["--speed-hz", "-5"], "speed_hz"),
         (&["--speed-hz", "0"], "speed_hz"),
         (&["--speed-hz", "nan"], "speed_hz"),
@@ -82,6 +82,11 @@ fn simulate_bad_input_exits_2_and_writes_nothing() {
                 "--clearance-m",
                 "-0.01",
             ],
+            "clearance_m",
+        ),
+        // The flexible casing's clearance: the rim would lie outside the bore.
+        (
+            &["--speed-hz", "70", "--clearance-m", "-0.01"],
             "clearance_m",
         ),
         (&["--speed-hz", "70", "--duration-s", "601"], "--duration-s"),

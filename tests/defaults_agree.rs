@@ -24,7 +24,7 @@ fn scenario_defaults_agree() {
         g::CONTACT_STIFFNESS_N_PER_M,
         defaults::CONTACT_STIFFNESS_N_PER_M
     );
-    assert_eq!(g::CLEARANCE_M, defaults::RING_CLEARANCE_M);
+    assert_eq!(g::CLEARANCE_M, defaults::CLEARANCE_M);
     assert_eq!(g::DISK_MASS_KG, rotor::DISK_MASS_KG);
     assert_eq!(
         g::DISK_DIAMETRAL_INERTIA_KGM2,
@@ -46,4 +46,39 @@ fn scenario_defaults_agree() {
     assert_eq!(g::DT_S, rubgen::solve::rub::DEFAULT_DT_S);
     // The paper's clearance: casing inner radius minus the disk rim radius.
     assert!((casing.inner_radius_m - rotor::DISK_RADIUS_M - g::CLEARANCE_M).abs() < 1e-12);
+}
+
+/// The longest simulated duration: one bound for recipes and the solver. A
+/// recipe asking for just over it is refused, and the solver accepts a
+/// scenario at it and refuses one just over it.
+#[test]
+fn the_duration_bound_is_the_same_for_recipes_and_solver() {
+    use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
+    use rubgen::model::rotor::Rotor;
+    use rubgen::solve::rub::{Integration, MAX_DURATION_S, RubScenario, Stator};
+    let over = MAX_DURATION_S * (1.0 + 1e-9);
+    let recipe = |max_s: f64| {
+        let text = format!(
+            "[recipes.r]\ndescription = \"d\"\nscenarios = 1\nseed = 1\n[recipes.r.simulation]\nmax_duration_s = {max_s:?}\n"
+        );
+        generators::RecipeBook::from_toml_str(&text, "bound.toml")
+    };
+    let refused = recipe(over).expect_err("a recipe beyond the bound is refused");
+    assert!(
+        refused.to_string().contains("simulation.max_duration_s"),
+        "{refused}"
+    );
+    let ring = Stator::RigidRing(RigidRing {
+        stiffness_n_per_m: 1e7,
+        clearance_m: defaults::CLEARANCE_M,
+        friction: Friction::coulomb(0.1),
+        geometry: ClearanceGeometry::concentric(),
+    });
+    let scenario = |max_s: f64| {
+        RubScenario::builder(Rotor::paper_default(), ring.clone(), 50.0)
+            .integration(Integration::up_to(max_s))
+            .build()
+    };
+    assert!(scenario(MAX_DURATION_S).validate().is_ok());
+    assert!(scenario(over).validate().is_err());
 }

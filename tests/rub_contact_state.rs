@@ -24,28 +24,19 @@ use rubgen::solve::rub::{FlexibleCasing, Integration, RubScenario, Start, Stator
 /// --speed-hz 41 --eccentricity-m 0.005 --unbalance-kgm 0.18`). The solver
 /// before the fix had 370 of its 15 001 samples inconsistent here.
 fn eccentric_partial_rub() -> RubScenario {
-    let rotor = Rotor::paper_default();
-    let disk = rotor.disks[0];
-    let params = CasingParams::default();
-    let clearance_m = params.inner_radius_m - disk.radius_m;
-    RubScenario {
-        disk_node: disk.node,
-        rotor,
-        speed_hz: 41.0,
-        unbalance_kgm: 0.18,
-        unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing::with_defaults(
-            params,
-            0.02,
-            ClearanceGeometry::eccentric(0.005, 0.0),
-        )),
-        integration: Integration {
+    let casing = Stator::FlexibleCasing(FlexibleCasing::with_defaults(
+        CasingParams::default(),
+        0.02,
+        ClearanceGeometry::eccentric(0.005, 0.0),
+    ));
+    RubScenario::builder(Rotor::paper_default(), casing, 41.0)
+        .unbalance_kgm(0.18)
+        .integration(Integration {
             max_duration_s: 1.5,
             start: Start::LinearSteadyState,
             ..Integration::default()
-        },
-        breach_penetration_m: clearance_m,
-    }
+        })
+        .build()
 }
 
 #[test]

@@ -22,22 +22,17 @@ use rubgen::solve::rub::{
 };
 
 fn scenario(stator: Stator, speed_hz: f64, duration_s: f64) -> RubScenario {
-    RubScenario {
-        rotor: Rotor::paper_default(),
-        disk_node: 0,
-        speed_hz,
-        unbalance_kgm: defaults::UNBALANCE_KGM,
-        unbalance_phase_rad: 0.3,
-        stator,
-        integration: Integration {
+    RubScenario::builder(Rotor::paper_default(), stator, speed_hz)
+        .unbalance_phase_rad(0.3)
+        .integration(Integration {
             // exactly `duration_s`: no steady state may end the run early
             max_duration_s: duration_s,
             min_settle_s: duration_s,
             start: Start::Auto,
             ..Integration::default()
-        },
-        breach_penetration_m: 0.010,
-    }
+        })
+        .breach_penetration_m(0.010)
+        .build()
 }
 
 /// The ring of `rubgen bench` (1e8 N/m: the paper's 1e7 N/m support
@@ -45,7 +40,7 @@ fn scenario(stator: Stator, speed_hz: f64, duration_s: f64) -> RubScenario {
 fn rigid_ring() -> Stator {
     Stator::RigidRing(RigidRing {
         stiffness_n_per_m: 1e8,
-        clearance_m: defaults::RING_CLEARANCE_M,
+        clearance_m: defaults::CLEARANCE_M,
         friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
         geometry: ClearanceGeometry::concentric(),
     })

@@ -123,27 +123,29 @@ fn jeffcott_balance(
     }
 }
 
+/// The Jeffcott runs' integration: step `dt`, at most 4 s.
+fn jeffcott_integration(dt: f64) -> Integration {
+    Integration {
+        dt_s: dt,
+        max_duration_s: 4.0,
+        // The measured states start on the linear steady state (above
+        // ω_n the rubbing and free branches coexist; the start decides).
+        start: Start::LinearSteadyState,
+        ..Integration::default()
+    }
+}
+
 /// A Jeffcott scenario at `steps_per_rev` steps of `dt` per revolution
 /// (an integer, so that the quadrature spans whole periods exactly).
 fn jeffcott_case(steps_per_rev: usize, dt: f64, ring: RigidRing) -> (RubScenario, f64) {
     let speed_hz = 1.0 / (steps_per_rev as f64 * dt);
-    let sc = RubScenario {
-        rotor: jeffcott(),
-        disk_node: 1,
-        speed_hz,
-        unbalance_kgm: 1e-3,
-        unbalance_phase_rad: 0.0,
-        breach_penetration_m: 10.0 * ring.clearance_m,
-        stator: Stator::RigidRing(ring),
-        integration: Integration {
-            dt_s: dt,
-            max_duration_s: 4.0,
-            // The measured states start on the linear steady state (above
-            // ω_n the rubbing and free branches coexist; the start decides).
-            start: Start::LinearSteadyState,
-            ..Integration::default()
-        },
-    };
+    let breach_m = 10.0 * ring.clearance_m;
+    let sc = RubScenario::builder(jeffcott(), Stator::RigidRing(ring), speed_hz)
+        .disk_node(1)
+        .unbalance_kgm(1e-3)
+        .breach_penetration_m(breach_m)
+        .integration(jeffcott_integration(dt))
+        .build();
     (sc, speed_hz)
 }
 
@@ -317,30 +319,14 @@ fn v7_jeffcott_flexible_casing_disk_balance() {
     rotor.disks[0].radius_m = params.inner_radius_m - 2e-4;
     let (steps_per_rev, dt) = (360usize, 5e-5);
     let speed_hz = 1.0 / (steps_per_rev as f64 * dt);
-    let sc = RubScenario {
-        rotor,
-        disk_node: 1,
-        speed_hz,
-        unbalance_kgm: 1e-3,
-        unbalance_phase_rad: 0.0,
-        breach_penetration_m: 2e-3,
-        stator: Stator::FlexibleCasing(FlexibleCasing {
-            solver_cutoff_hz: params.cutoff_hz,
-            params,
-            contact_stiffness_n_per_m: 2e6,
-            friction: Friction::coulomb(0.05),
-            geometry: ClearanceGeometry::concentric(),
-            probe_node: 16,
-        }),
-        integration: Integration {
-            dt_s: dt,
-            max_duration_s: 4.0,
-            // The measured states start on the linear steady state (above
-            // ω_n the rubbing and free branches coexist; the start decides).
-            start: Start::LinearSteadyState,
-            ..Integration::default()
-        },
-    };
+    let mut casing = FlexibleCasing::with_defaults(params, 0.05, ClearanceGeometry::concentric());
+    casing.contact_stiffness_n_per_m = 2e6;
+    let sc = RubScenario::builder(rotor, Stator::FlexibleCasing(casing), speed_hz)
+        .disk_node(1)
+        .unbalance_kgm(1e-3)
+        .breach_penetration_m(2e-3)
+        .integration(jeffcott_integration(dt))
+        .build();
     let run = simulate(&sc).unwrap();
     assert!(run.steady_state_reached);
     assert!(

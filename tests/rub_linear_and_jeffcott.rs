@@ -46,22 +46,17 @@ fn far_ring() -> Stator {
 }
 
 fn linear_run(start: Start, speed_hz: f64, duration_s: f64) -> (Vec<f64>, Vec<f64>) {
-    let sc = RubScenario {
-        rotor: Rotor::paper_default(),
-        disk_node: 0,
-        speed_hz,
-        unbalance_kgm: 0.01,
-        unbalance_phase_rad: 0.4,
-        stator: far_ring(),
-        integration: Integration {
+    let sc = RubScenario::builder(Rotor::paper_default(), far_ring(), speed_hz)
+        .unbalance_kgm(0.01)
+        .unbalance_phase_rad(0.4)
+        .integration(Integration {
             start,
             min_settle_s: duration_s,
             max_duration_s: duration_s,
             analysis_revolutions: speed_hz as usize, // ≈ the last second
             ..Integration::default()
-        },
-        breach_penetration_m: 1.0,
-    };
+        })
+        .build();
     let run = simulate(&sc).unwrap();
     let h = &run.history;
     // Whole revolutions at the end of the run.
@@ -153,25 +148,22 @@ fn v6_jeffcott_full_annular_rub_matches_closed_form() {
     for ratio in [1.1, 1.3] {
         let omega = ratio * (K / M).sqrt();
         let speed_hz = omega / (2.0 * PI);
-        let sc = RubScenario {
-            rotor: jeffcott(),
-            disk_node: 1,
-            speed_hz,
-            unbalance_kgm: U,
-            unbalance_phase_rad: 0.0,
-            stator: Stator::RigidRing(RigidRing {
-                stiffness_n_per_m: KS,
-                clearance_m: R0,
-                friction: Friction::coulomb(MU),
-                geometry: ClearanceGeometry::concentric(),
-            }),
-            integration: Integration {
+        let ring = Stator::RigidRing(RigidRing {
+            stiffness_n_per_m: KS,
+            clearance_m: R0,
+            friction: Friction::coulomb(MU),
+            geometry: ClearanceGeometry::concentric(),
+        });
+        let sc = RubScenario::builder(jeffcott(), ring, speed_hz)
+            .disk_node(1)
+            .unbalance_kgm(U)
+            .integration(Integration {
                 dt_s: 5e-5,
                 max_duration_s: 4.0,
                 ..Integration::default()
-            },
-            breach_penetration_m: 10.0 * R0,
-        };
+            })
+            .breach_penetration_m(10.0 * R0)
+            .build();
         let run = simulate(&sc).unwrap();
         let g = &run.truth;
         let r = closed_form_radius(omega);

@@ -203,29 +203,23 @@ fn v9_70_hz_intermittent_rub_with_a_soft_contact() {
 /// is raised to 50 mm — the paper's ring is a spring with nothing behind it.
 #[test]
 fn v11_rigid_ring_70_hz_non_synchronous_whirl() {
-    let rotor = Rotor::paper_default();
-    let scenario = RubScenario {
-        disk_node: rotor.disks[0].node,
-        rotor,
-        speed_hz: 70.0,
-        unbalance_kgm: defaults::UNBALANCE_KGM,
-        unbalance_phase_rad: 0.0,
-        stator: Stator::RigidRing(RigidRing {
-            stiffness_n_per_m: defaults::RING_STIFFNESS_N_PER_M,
-            clearance_m: defaults::RING_CLEARANCE_M,
-            friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
-            geometry: ClearanceGeometry::concentric(),
-        }),
-        integration: Integration {
+    let ring = Stator::RigidRing(RigidRing {
+        stiffness_n_per_m: defaults::RING_STIFFNESS_N_PER_M,
+        clearance_m: defaults::CLEARANCE_M,
+        friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
+        geometry: ClearanceGeometry::concentric(),
+    });
+    let scenario = RubScenario::builder(Rotor::paper_default(), ring, 70.0)
+        .integration(Integration {
             // The self-excited component grows for about 20 s (3.2 mm at
             // 3 s, 9.4 mm at 12 s, 14.5 mm from 24 s on); a quasi-periodic
             // run never meets the steady-state test, so it runs to the end.
             max_duration_s: 30.0,
             start: Start::Rest,
             ..Integration::default()
-        },
-        breach_penetration_m: 0.05,
-    };
+        })
+        .breach_penetration_m(0.05)
+        .build();
     let s = summary(&scenario);
     let t = &s.truth;
     let speed_hz = scenario.speed_hz;

@@ -58,29 +58,20 @@ const MAX_ASYNC_SHIFT_HZ: f64 = 0.2;
 const HARMONIC_BAND_HZ: f64 = 0.3;
 
 fn flexible_case(speed_hz: f64, unbalance_kgm: f64, friction: f64, dt_s: f64) -> RubScenario {
-    let rotor = Rotor::paper_default();
-    let disk = rotor.disks[0];
-    let params = CasingParams::default();
-    let clearance_m = params.inner_radius_m - disk.radius_m;
-    RubScenario {
-        disk_node: disk.node,
-        rotor,
-        speed_hz,
-        unbalance_kgm,
-        unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing::with_defaults(
-            params,
-            friction,
-            ClearanceGeometry::concentric(),
-        )),
-        integration: Integration {
+    let casing = Stator::FlexibleCasing(FlexibleCasing::with_defaults(
+        CasingParams::default(),
+        friction,
+        ClearanceGeometry::concentric(),
+    ));
+    RubScenario::builder(Rotor::paper_default(), casing, speed_hz)
+        .unbalance_kgm(unbalance_kgm)
+        .integration(Integration {
             dt_s,
             max_duration_s: 4.0,
             start: Start::LinearSteadyState,
             ..Integration::default()
-        },
-        breach_penetration_m: clearance_m,
-    }
+        })
+        .build()
 }
 
 /// (1X amplitude, dominant asynchronous peak) of the disk y signal.
@@ -153,15 +144,21 @@ fn rigid_ring_case(
     ring_stiffness_n_per_m: f64,
     dt_s: f64,
 ) -> RubScenario {
-    let mut sc = flexible_case(speed_hz, unbalance_kgm, 0.02, dt_s);
-    sc.stator = Stator::RigidRing(RigidRing {
+    let ring = Stator::RigidRing(RigidRing {
         stiffness_n_per_m: ring_stiffness_n_per_m,
-        clearance_m: defaults::RING_CLEARANCE_M,
+        clearance_m: defaults::CLEARANCE_M,
         friction: Friction::coulomb(0.02),
         geometry: ClearanceGeometry::concentric(),
     });
-    sc.breach_penetration_m = defaults::RING_CLEARANCE_M;
-    sc
+    RubScenario::builder(Rotor::paper_default(), ring, speed_hz)
+        .unbalance_kgm(unbalance_kgm)
+        .integration(Integration {
+            dt_s,
+            max_duration_s: 4.0,
+            start: Start::LinearSteadyState,
+            ..Integration::default()
+        })
+        .build()
 }
 
 /// U = 0.25 kg·m, μ = 0.02 (measured: continuous rub-dominated forward

@@ -2,17 +2,8 @@
 //! one thread (the solver has no parallelism inside a run), for the rigid
 //! ring and the flexible casing at 70 Hz in a rubbing state.
 //!
-//! Scenarios (default rotor, concentric, 0.25 kg·m, start from the linear
-//! steady state, fixed simulated duration — the steady-state stop is
-//! disabled so both runs integrate exactly `--duration-s`):
-//!
-//! * rigid ring: k = 1e8 N/m, r0 = 10 mm, μ = 0.02. With the paper's
-//!   k = 1e7 N/m every 70 Hz start jumps to the contact-stiffened branch
-//!   and breaches (its constrained mode sits above 70 Hz, DESIGN.md 2a);
-//!   at 1e8 N/m the run stays in continuous synchronous rub at ≈ 11 mm.
-//! * flexible casing: the default 10 x 64 shell, k_c = 1e7 N/m per node,
-//!   μ = 0.02 (the default μ = 0.1 whips into a breach at 70 Hz): continuous
-//!   rub-dominated contact.
+//! The two scenarios are the library's
+//! ([`rubgen::pipeline::bench_scenarios`]).
 //!
 //! The casing model's construction (reduction, cached per process, and
 //! the solver's modal plant) is timed separately from the stepping.
@@ -25,21 +16,12 @@
 
 use super::BadInput;
 use super::scenario_args::rub_error;
-use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::casing::{CasingParams, reduced_casing};
-use rubgen::model::rotor::Rotor;
-use rubgen::solve::rub::{
-    CasingPlant, DEFAULT_DT_S, FlexibleCasing, Integration, RubRun, RubScenario, Start, Stator,
-    defaults, simulate,
+use rubgen::pipeline::bench_scenarios::{
+    self, BENCH_FRICTION, BENCH_RING_STIFFNESS_N_PER_M, BENCH_SPEED_HZ,
 };
+use rubgen::solve::rub::{CasingPlant, DEFAULT_DT_S, RubRun, RubScenario, defaults, simulate};
 use std::time::Instant;
-
-/// Benchmark speed, Hz (DESIGN.md section 8, issue 5).
-pub const BENCH_SPEED_HZ: f64 = 70.0;
-/// Friction coefficient of both bench scenarios.
-pub const BENCH_FRICTION: f64 = 0.02;
-/// Rigid-ring support stiffness of the bench scenario, N/m.
-pub const BENCH_RING_STIFFNESS_N_PER_M: f64 = 1e8;
 
 /// Arguments of `rubgen bench`.
 #[derive(Debug, clap::Args)]
@@ -103,48 +85,6 @@ fn repeated(sc: &RubScenario, repeats: usize, overhead_s: f64) -> anyhow::Result
     Ok((last.expect("at least one repeat"), Rates::of(rates)))
 }
 
-fn scenario(stator: Stator, args: &BenchArgs) -> RubScenario {
-    let rotor = Rotor::paper_default();
-    let disk = rotor.disks[0];
-    let clearance_m = match &stator {
-        Stator::RigidRing(r) => r.clearance_m,
-        Stator::FlexibleCasing(c) => c.params.inner_radius_m - disk.radius_m,
-    };
-    RubScenario {
-        disk_node: disk.node,
-        rotor,
-        speed_hz: BENCH_SPEED_HZ,
-        unbalance_kgm: defaults::UNBALANCE_KGM,
-        unbalance_phase_rad: 0.0,
-        stator,
-        integration: Integration {
-            dt_s: args.dt_s,
-            min_settle_s: args.duration_s,
-            max_duration_s: args.duration_s,
-            start: Start::LinearSteadyState,
-            ..Integration::default()
-        },
-        breach_penetration_m: clearance_m,
-    }
-}
-
-fn rigid_ring() -> Stator {
-    Stator::RigidRing(RigidRing {
-        stiffness_n_per_m: BENCH_RING_STIFFNESS_N_PER_M,
-        clearance_m: defaults::RING_CLEARANCE_M,
-        friction: Friction::coulomb(BENCH_FRICTION),
-        geometry: ClearanceGeometry::concentric(),
-    })
-}
-
-fn flexible(params: &CasingParams) -> Stator {
-    Stator::FlexibleCasing(FlexibleCasing::with_defaults(
-        params.clone(),
-        BENCH_FRICTION,
-        ClearanceGeometry::concentric(),
-    ))
-}
-
 /// One timed run.
 #[derive(Debug, serde::Serialize)]
 struct Timed {
@@ -196,7 +136,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
-    let ring_scenario = scenario(rigid_ring(), args);
+    let ring_scenario = bench_scenarios::rigid_ring(args.duration_s, args.dt_s);
     ring_scenario.validate().map_err(rub_error)?;
     let (ring, ring_rates) = repeated(&ring_scenario, args.repeats, 0.0)?;
     // Casing construction, timed on its own: reduction (cold: the first call
@@ -209,7 +149,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let plant = CasingPlant::new(&reduced, params.cutoff_hz, [0.0, 0.0], args.dt_s)?;
     let plant_s = t1.elapsed().as_secs_f64();
     // simulate() reuses the cached reduction but rebuilds the plant.
-    let (flex, flex_rates) = repeated(&scenario(flexible(&params), args), args.repeats, plant_s)?;
+    let flex_scenario = bench_scenarios::flexible(&params, args.duration_s, args.dt_s);
+    let (flex, flex_rates) = repeated(&flex_scenario, args.repeats, plant_s)?;
     let flex_stepping_s = (flex.wall_s - plant_s).max(f64::MIN_POSITIVE);
     let (ring_rate, flex_rate) = (ring_rates.median, flex_rates.median);
     if args.json {
@@ -225,7 +166,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 "rates": ring_rates,
                 "run": ring,
                 "ring_stiffness_n_per_m": BENCH_RING_STIFFNESS_N_PER_M,
-                "clearance_m": defaults::RING_CLEARANCE_M,
+                "clearance_m": defaults::CLEARANCE_M,
                 "friction_coefficient": BENCH_FRICTION,
                 "unbalance_kgm": defaults::UNBALANCE_KGM,
             },

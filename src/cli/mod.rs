@@ -78,12 +78,7 @@ enum Command {
 /// Parse arguments, run the command, map errors to exit codes.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    // faer parallelises its factorisations over the current rayon pool by
-    // default, which makes the last bits of every eigensolve depend on the
-    // thread count (measured: sweep results differing at 1e-13 between 1
-    // and 2 threads). Results must not (DESIGN.md section 6): linear algebra
-    // runs sequentially, parallelism is across scenarios only.
-    faer::set_global_parallelism(faer::Par::Seq);
+    rubgen::solve::sequential_linear_algebra();
     let result = match &cli.command {
         Command::Modes(args) => modes_cmd::run(args),
         Command::Campbell(args) => campbell_cmd::run(args),

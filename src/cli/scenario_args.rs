@@ -83,10 +83,18 @@ pub struct ScenarioArgs {
     /// Support stiffness of the rigid ring, N/m.
     #[arg(long, default_value_t = defaults::RING_STIFFNESS_N_PER_M, value_name = "N_PER_M", allow_negative_numbers = true)]
     pub ring_stiffness_n_per_m: f64,
-    /// Radial clearance of the rigid ring, m (the flexible casing's clearance
-    /// is its inner radius minus the disk radius).
-    #[arg(long, default_value_t = defaults::RING_CLEARANCE_M, value_name = "M", allow_negative_numbers = true)]
-    pub clearance_m: f64,
+    /// Radial clearance between the disk rim and the stator, m, with one
+    /// meaning in both models: the flexible casing keeps its bore and the
+    /// disk rim moves to bore − clearance (replacing the radius of a --rotor
+    /// file's disk); the rigid ring takes it as its r0. Default: the gap the
+    /// rotor and casing give (bore − rim) for the flexible casing, the
+    /// paper's 10 mm for the rigid ring; both are 10 mm with the defaults.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub clearance_m: Option<f64>,
+    /// Casing ring node whose motion is recorded as the casing signal
+    /// (flexible model; default: the node at 90°, +y, a quarter of the ring).
+    #[arg(long, value_name = "NODE")]
+    pub casing_node: Option<usize>,
     /// Penetration beyond which the run stops as a casing breach, m
     /// (default: the radial clearance, i.e. a whirl radius of twice it;
     /// allowed [0, 10]). The rigid ring is an elastic support with nothing
@@ -97,7 +105,7 @@ pub struct ScenarioArgs {
     /// Maximum simulated duration, s (the run stops earlier at steady state).
     #[arg(
         long,
-        default_value_t = 20.0,
+        default_value_t = Integration::default().max_duration_s,
         value_name = "S",
         allow_negative_numbers = true
     )]
@@ -136,72 +144,55 @@ impl ScenarioArgs {
 
     fn build(&self, speed_hz: f64) -> anyhow::Result<RubScenario> {
         let rotor = self.rotor.load()?;
-        let disk = rotor
-            .disks
-            .first()
-            .ok_or_else(|| BadInput("the rotor has no disk to rub".into()))?;
-        let (stator, clearance_m) = self.stator(disk.radius_m)?;
-        let max_duration_s = self.duration_s;
-        Ok(RubScenario {
-            disk_node: disk.node,
-            rotor,
-            speed_hz,
-            unbalance_kgm: self.unbalance_kgm,
-            unbalance_phase_rad: self.unbalance_phase_deg.to_radians(),
-            stator,
-            integration: Integration {
-                dt_s: self.dt_s,
-                start: match self.start {
-                    StartArg::Rest => Start::Rest,
-                    StartArg::Linear => Start::LinearSteadyState,
-                    StartArg::Auto => Start::Auto,
-                },
-                min_settle_s: Integration::default()
-                    .min_settle_s
-                    .min(0.5 * max_duration_s.max(0.0)),
-                max_duration_s,
-                ..Integration::default()
+        if rotor.disks.is_empty() {
+            return Err(BadInput("the rotor has no disk to rub".into()).into());
+        }
+        let integration = Integration {
+            dt_s: self.dt_s,
+            start: match self.start {
+                StartArg::Rest => Start::Rest,
+                StartArg::Linear => Start::LinearSteadyState,
+                StartArg::Auto => Start::Auto,
             },
-            breach_penetration_m: self
-                .breach_penetration_m
-                .unwrap_or_else(|| clearance_m.max(0.0)),
-        })
+            ..Integration::up_to(self.duration_s)
+        };
+        let mut builder = RubScenario::builder(rotor, self.stator()?, speed_hz)
+            .unbalance_kgm(self.unbalance_kgm)
+            .unbalance_phase_rad(self.unbalance_phase_deg.to_radians())
+            .integration(integration);
+        if let Some(clearance_m) = self.clearance_m {
+            builder = builder.clearance_m(clearance_m);
+        }
+        if let Some(bound_m) = self.breach_penetration_m {
+            builder = builder.breach_penetration_m(bound_m);
+        }
+        Ok(builder.build())
     }
 
-    /// The stator and its radial clearance, m.
-    fn stator(&self, disk_radius_m: f64) -> anyhow::Result<(Stator, f64)> {
+    /// The stator (its clearance is set by the builder, one rule for both).
+    fn stator(&self) -> anyhow::Result<Stator> {
         let geometry = ClearanceGeometry::eccentric(
             self.eccentricity_m,
             self.eccentricity_angle_deg.to_radians(),
         );
-        let friction = Friction::coulomb(self.friction);
         Ok(match self.model {
-            Model::RigidRing => (
-                Stator::RigidRing(RigidRing {
-                    stiffness_n_per_m: self.ring_stiffness_n_per_m,
-                    clearance_m: self.clearance_m,
-                    friction,
-                    geometry,
-                }),
-                self.clearance_m,
-            ),
+            Model::RigidRing => Stator::RigidRing(RigidRing {
+                stiffness_n_per_m: self.ring_stiffness_n_per_m,
+                clearance_m: defaults::CLEARANCE_M,
+                friction: Friction::coulomb(self.friction),
+                geometry,
+            }),
             Model::Flexible => {
-                let params = params_from_args(&self.casing)?;
-                let probe_node = (params.circumferential_elements as f64
-                    * defaults::PROBE_NODE_FRACTION_OF_RING)
-                    .round() as usize;
-                let clearance = params.inner_radius_m - disk_radius_m;
-                (
-                    Stator::FlexibleCasing(FlexibleCasing {
-                        solver_cutoff_hz: params.cutoff_hz,
-                        params,
-                        contact_stiffness_n_per_m: self.contact_stiffness_n_per_m,
-                        friction,
-                        geometry,
-                        probe_node,
-                    }),
-                    clearance,
-                )
+                let mut casing = FlexibleCasing::with_defaults(
+                    params_from_args(&self.casing)?,
+                    self.friction,
+                    geometry,
+                );
+                casing.contact_stiffness_n_per_m = self.contact_stiffness_n_per_m;
+                if let Some(node) = self.casing_node {
+                    casing.probe_node = node;
+                }
+                Stator::FlexibleCasing(casing)
             }
         })
     }

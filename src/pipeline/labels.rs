@@ -4,13 +4,20 @@
 
 use crate::solve::rub::periodicity::MAX_PERIOD;
 use crate::solve::rub::regime::{FULL_ANNULAR_CONTACT_FRACTION, RUB_DOMINATED_FORCE_RATIO};
-use crate::solve::rub::{GroundTruth, History, Regime, WHIRL_DIRECTION_SHARE, ground_truth};
+use crate::solve::rub::{
+    GroundTruth, History, Regime, WHIRL_DIRECTION_SHARE, WhirlDirection, ground_truth,
+};
 use std::ops::Range;
 
-/// `regime` dictionary values, in code order (`regime_code` = index).
-pub const REGIME_VALUES: [&str; 4] = ["no_rub", "partial_rub", "full_annular_rub", "rub_dominated"];
-/// `whirl_direction` dictionary values.
-pub const WHIRL_VALUES: [&str; 3] = ["forward", "backward", "mixed"];
+/// `regime` dictionary values, in code order (`regime_code` = index): the
+/// one list of class names, which [`Regime::as_str`] reads too.
+pub const REGIME_VALUES: [&str; 4] = generators::defaults::REGIME_CLASSES;
+/// `whirl_direction` dictionary values, in [`WhirlDirection::ALL`] order.
+pub const WHIRL_VALUES: [&str; 3] = [
+    WhirlDirection::ALL[0].as_str(),
+    WhirlDirection::ALL[1].as_str(),
+    WhirlDirection::ALL[2].as_str(),
+];
 /// `clearance_config` dictionary values.
 pub const CLEARANCE_CONFIG_VALUES: [&str; 2] = ["concentric", "eccentric"];
 
@@ -68,11 +75,7 @@ pub fn window_truth(
 
 /// The `whirl_direction` label.
 pub fn whirl_label(t: &GroundTruth) -> &'static str {
-    match t.whirl_direction {
-        crate::solve::rub::WhirlDirection::Forward => "forward",
-        crate::solve::rub::WhirlDirection::Backward => "backward",
-        crate::solve::rub::WhirlDirection::Mixed => "mixed",
-    }
+    t.whirl_direction.as_str()
 }
 
 /// The label taxonomy as JSON: classes, codes and thresholds (the footer's

@@ -5,6 +5,7 @@
 //! * [`peaks`], [`run_summary`]: one run's spectral peaks and summary
 //!   (`rubgen simulate`);
 //! * [`scenario_build`]: sampled parameters → solver scenario;
+//! * [`bench_scenarios`]: the two scenarios `rubgen bench` times;
 //! * [`run_scenario`]: one slot end to end (rejection candidates, chain,
 //!   windows, [`labels`], [`window_features`], [`rows`]) or [`failures`];
 //! * [`split_plan`]: the split of a slot, known before it runs;
@@ -18,6 +19,7 @@
 //! feature columns of further casing sensors are null for flexible
 //! scenarios (the rigid ring moves as a whole, so every node is known).
 
+pub mod bench_scenarios;
 pub mod chunks;
 pub mod dataset;
 pub mod error;

@@ -100,46 +100,35 @@ pub fn solver_probe_node(recipe: &Recipe) -> usize {
 /// its filter margins. The breach bound is the clearance, as in
 /// `rubgen simulate`.
 pub fn rub_scenario(p: &ScenarioParams, recipe: &Recipe, extent: &SimExtent) -> RubScenario {
-    let rotor = rotor(p);
-    let disk = rotor.disks[0];
     let geometry = ClearanceGeometry::eccentric(p.eccentricity_m, p.eccentricity_angle_rad);
-    let friction = Friction::coulomb(p.friction_coefficient);
     let stator = match p.model {
         Model::RigidRing => Stator::RigidRing(RigidRing {
             stiffness_n_per_m: p.contact_stiffness_n_per_m,
             clearance_m: p.clearance_m,
-            friction,
+            friction: Friction::coulomb(p.friction_coefficient),
             geometry,
         }),
         Model::Flexible => {
-            let params = casing_params(p);
-            Stator::FlexibleCasing(FlexibleCasing {
-                solver_cutoff_hz: params.cutoff_hz,
-                params,
-                contact_stiffness_n_per_m: p.contact_stiffness_n_per_m,
-                friction,
-                geometry,
-                probe_node: solver_probe_node(recipe),
-            })
+            let mut casing =
+                FlexibleCasing::with_defaults(casing_params(p), p.friction_coefficient, geometry);
+            casing.contact_stiffness_n_per_m = p.contact_stiffness_n_per_m;
+            casing.probe_node = solver_probe_node(recipe);
+            Stator::FlexibleCasing(casing)
         }
     };
     let sim = &recipe.simulation;
     let window_s = extent.needed_samples() as f64 * sim.dt_s;
-    RubScenario {
-        disk_node: disk.node,
-        rotor,
-        speed_hz: p.speed_hz,
-        unbalance_kgm: p.unbalance_kgm,
-        unbalance_phase_rad: p.unbalance_phase_rad,
-        stator,
-        integration: Integration {
+    RubScenario::builder(rotor(p), stator, p.speed_hz)
+        .unbalance_kgm(p.unbalance_kgm)
+        .unbalance_phase_rad(p.unbalance_phase_rad)
+        .integration(Integration {
             dt_s: sim.dt_s,
             min_settle_s: sim.settle_s,
             max_duration_s: sim.max_duration_s,
             analysis_revolutions: (window_s * p.speed_hz).ceil() as usize + 1,
             start: Start::Auto,
             ..Integration::default()
-        },
-        breach_penetration_m: p.clearance_m,
-    }
+        })
+        .clearance_m(p.clearance_m)
+        .build()
 }

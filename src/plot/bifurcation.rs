@@ -22,16 +22,16 @@ pub struct Bifurcation<'a> {
 
 /// The colour of a regime label.
 pub fn regime_color(regime: &str) -> RGBColor {
-    match regime {
-        "no_rub" => BLUE,
-        "partial_rub" => GREEN,
-        "full_annular_rub" => ORANGE,
-        "rub_dominated" => PURPLE,
-        _ => RGBColor(0, 0, 0),
-    }
+    REGIMES
+        .iter()
+        .position(|r| *r == regime)
+        .map_or(RGBColor(0, 0, 0), |i| REGIME_COLORS[i])
 }
 
-const REGIMES: [&str; 4] = ["no_rub", "partial_rub", "full_annular_rub", "rub_dominated"];
+/// The colours of [`REGIMES`], in their order.
+const REGIME_COLORS: [RGBColor; 4] = [BLUE, GREEN, ORANGE, PURPLE];
+
+const REGIMES: [&str; 4] = crate::pipeline::labels::REGIME_VALUES;
 
 impl Figure for Bifurcation<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {

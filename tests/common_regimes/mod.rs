@@ -3,7 +3,7 @@
 //! run summary, and reading spectral peaks.
 #![allow(dead_code)]
 
-use rubgen::contact::{ClearanceGeometry, Friction};
+use rubgen::contact::ClearanceGeometry;
 use rubgen::model::casing::CasingParams;
 use rubgen::model::rotor::Rotor;
 use rubgen::pipeline::{RunSummary, SpectralPeak};
@@ -41,28 +41,23 @@ pub fn largest_asynchronous(peaks: &[SpectralPeak], speed_hz: f64) -> SpectralPe
 /// clearance `geometry`, a 4 s bound and the breach bound at the 10 mm
 /// clearance.
 pub fn flexible(speed_hz: f64, geometry: ClearanceGeometry, start: Start) -> RubScenario {
-    let params = CasingParams::default();
-    RubScenario {
-        rotor: Rotor::paper_default(),
-        disk_node: 0,
+    let casing = FlexibleCasing::with_defaults(
+        CasingParams::default(),
+        defaults::FRICTION_COEFFICIENT,
+        geometry,
+    );
+    RubScenario::builder(
+        Rotor::paper_default(),
+        Stator::FlexibleCasing(casing),
         speed_hz,
-        unbalance_kgm: defaults::UNBALANCE_KGM,
-        unbalance_phase_rad: 0.0,
-        stator: Stator::FlexibleCasing(FlexibleCasing {
-            solver_cutoff_hz: params.cutoff_hz,
-            probe_node: 16,
-            params,
-            contact_stiffness_n_per_m: defaults::CONTACT_STIFFNESS_N_PER_M,
-            friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
-            geometry,
-        }),
-        integration: Integration {
-            max_duration_s: 4.0,
-            start,
-            ..Integration::default()
-        },
-        breach_penetration_m: 0.010,
-    }
+    )
+    .integration(Integration {
+        max_duration_s: 4.0,
+        start,
+        ..Integration::default()
+    })
+    .clearance_m(defaults::CLEARANCE_M)
+    .build()
 }
 
 /// Set the contact stiffness per node of a flexible-casing scenario.

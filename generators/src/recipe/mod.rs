@@ -39,7 +39,9 @@ pub use sections::{
     AdcSpec, Balance, CasingSpec, ChannelNoiseSpec, ContactSpec, NoiseSpec, OperationSpec,
     OutputSpec, RotorSpec, SensorSpec, SimulationSpec, SplitFractions,
 };
-pub use validate::{ALIAS_FREE_ORDERS, MIN_STEPS_PER_REVOLUTION, MIN_WINDOW_REVOLUTIONS};
+pub use validate::{
+    ALIAS_FREE_ORDERS, MAX_SIMULATED_S, MIN_STEPS_PER_REVOLUTION, MIN_WINDOW_REVOLUTIONS,
+};
 
 use crate::categories::{CasingQuantity, Model, Sampling};
 use crate::distribution::Categorical;

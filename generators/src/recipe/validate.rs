@@ -24,7 +24,9 @@ pub const MIN_WINDOW_REVOLUTIONS: f64 = 4.0;
 /// solver's dt convergence check (V8) is made at 100 per revolution at
 /// 100 Hz; below 50 the 1X amplitude error grows past ~1 %.
 pub const MIN_STEPS_PER_REVOLUTION: f64 = 50.0;
-/// The solver's longest accepted simulated duration, s.
+/// The longest simulated duration a scenario may ask for, s: the one bound,
+/// which the solver reads too (`rubgen::solve::rub::MAX_DURATION_S`; this
+/// crate cannot depend on the solver).
 pub const MAX_SIMULATED_S: f64 = 600.0;
 /// Scenario count limit (ids stay exact in int64 and f64 columns).
 pub const MAX_SCENARIOS: u64 = 1 << 40;

@@ -20,7 +20,7 @@
 //! system's own structure (real modes, proportional damping), and it costs
 //! a quarter of the flops of a general complex input and output map.
 
-use super::RubError;
+use super::error::RubError;
 use crate::model::casing::ReducedCasing;
 use crate::model::casing::linalg::sym_generalized_eigen;
 use crate::solve::dot::{dot, dot2};

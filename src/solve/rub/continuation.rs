@@ -13,18 +13,19 @@
 //!
 //! What carries over: the rotor's own state (its undamped modal coordinates
 //! and their rates, which do not depend on the spin speed, see
-//! [`RotorPlant::system_state`](super::RotorPlant::system_state)); the
+//! [`RotorPlant::system_state`](super::rotor_plant::RotorPlant::system_state)); the
 //! unbalance's angular position, so that the unbalance force turns on
 //! without a jump; and for the flexible casing its modal state and the
 //! contact forces of the last step. The change of speed itself is a step:
 //! the gyroscopic and the unbalance terms take the new speed at once.
 
-use super::{RubError, RubScenario, Stator};
+use super::error::RubError;
+use super::scenario::{RubScenario, Stator};
 use crate::model::casing::CasingParams;
 use crate::model::rotor::Rotor;
 use crate::solve::propagator::ModalState;
 
-/// Where a run ended, to continue from ([`super::simulate_from`]).
+/// Where a run ended, to continue from ([`crate::solve::rub::simulate_from`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunEnd {
     /// The rotor of the run (a continuation must use the same one).

@@ -27,8 +27,11 @@ pub const FRICTION_COEFFICIENT: f64 = 0.02;
 pub const UNBALANCE_KGM: f64 = 0.25;
 /// Rigid-ring support stiffness, N/m (paper section 3.5).
 pub const RING_STIFFNESS_N_PER_M: f64 = 1e7;
-/// Rigid-ring radial clearance, m (paper section 3.5, r0 = 10 mm).
-pub const RING_CLEARANCE_M: f64 = 0.010;
+/// Radial clearance between the disk rim and the stator, m: the paper's
+/// 10 mm (section 3.5, r0 = 10 mm; the default casing bore 0.200 m less the
+/// default rim 0.190 m). One meaning for both stators: see
+/// [`crate::solve::rub::scenario`].
+pub const CLEARANCE_M: f64 = 0.010;
 /// Casing ring node recorded as the stator signal: the node at 90° (+y),
 /// since the paper plots y-direction responses.
 pub const PROBE_NODE_FRACTION_OF_RING: f64 = 0.25;

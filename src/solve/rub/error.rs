@@ -1,8 +1,8 @@
 //! Errors of the rub simulation.
 
-use super::super::SolveError;
-use super::super::propagator::PropagatorError;
 use crate::model::casing::CasingError;
+use crate::solve::SolveError;
+use crate::solve::propagator::PropagatorError;
 
 /// Why a rub simulation was refused or stopped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -4,12 +4,16 @@
 //! responding to the forces within the step).
 
 use super::casing_plant::{CasingPlant, ModalOutputs, NodeRuns};
+use super::continuation::RunEnd;
 use super::continuation::StatorEnd;
+use super::error::RubError;
+use super::history::Sample;
 use super::low_rank_jacobian::LowRankJacobian;
 use super::newton::{self, ChordJacobian, DenseLu};
 use super::recorder::Recorder;
 use super::rotor_plant::{DiskState, RotorPlant};
-use super::{FlexibleCasing, RubError, RubRun, RubScenario, RunEnd, Sample};
+use super::run::RubRun;
+use super::scenario::{FlexibleCasing, RubScenario};
 use crate::contact::{
     DiskKinematics, node_contact_force, node_contact_jacobian, node_contact_principal_stiffness,
 };

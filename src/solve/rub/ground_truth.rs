@@ -1,7 +1,7 @@
 //! Ground truth of a run, from the solution itself (never from the
 //! features): contact statistics, forces, whirl direction, regime.
 
-use super::History;
+use super::history::History;
 use super::periodicity::{Periodicity, classify};
 use super::regime::Regime;
 use serde::Serialize;
@@ -20,6 +20,24 @@ pub enum WhirlDirection {
     Backward,
     /// Neither direction holds for [`WHIRL_DIRECTION_SHARE`] of the samples.
     Mixed,
+}
+
+impl WhirlDirection {
+    /// All directions in label order.
+    pub const ALL: [WhirlDirection; 3] = [
+        WhirlDirection::Forward,
+        WhirlDirection::Backward,
+        WhirlDirection::Mixed,
+    ];
+
+    /// The label string (lower case; the same as its JSON form).
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            WhirlDirection::Forward => "forward",
+            WhirlDirection::Backward => "backward",
+            WhirlDirection::Mixed => "mixed",
+        }
+    }
 }
 
 /// Ground-truth labels over the analysis window.

@@ -9,7 +9,7 @@
 //! difference ≤ [`QUASI_ROUGHNESS`] of the mean radius) they lie on a closed
 //! curve — quasi-periodic; else irregular.
 
-use super::History;
+use super::history::History;
 use serde::Serialize;
 
 /// Largest period tested, revolutions.
@@ -17,7 +17,7 @@ pub const MAX_PERIOD: usize = 8;
 /// Relative mismatch accepted between points n revolutions apart. The
 /// solution is noise-free, so a periodic orbit repeats to the residual
 /// transient the steady-state detector tolerates (0.2 % of the radius, see
-/// [`super::SteadySettings`]); a looser tolerance would call a weak
+/// [`super::steady::SteadySettings`]); a looser tolerance would call a weak
 /// incommensurate component (a 2 % side tone at 70 Hz, for example) a long
 /// period.
 pub const PERIOD_TOLERANCE: f64 = 2e-3;

@@ -1,9 +1,12 @@
 //! What every stator's time loop does with a finished step: check it,
 //! record it, watch for steady state, and finally analyse the window.
 
-use super::{
-    History, RubError, RubRun, RubScenario, RunClock, RunEnd, RunStats, Sample, ground_truth,
-};
+use super::continuation::RunEnd;
+use super::error::RubError;
+use super::ground_truth::ground_truth;
+use super::history::{History, Sample};
+use super::run::{RubRun, RunClock, RunStats};
+use super::scenario::RubScenario;
 
 /// Samples reserved up front, at most (26 s at the default step): the
 /// columns are written once per step, and growing them by doubling cost the

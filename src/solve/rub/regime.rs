@@ -59,18 +59,15 @@ impl Regime {
         }
     }
 
-    /// The label string (snake case).
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Regime::NoRub => "no_rub",
-            Regime::PartialRub => "partial_rub",
-            Regime::FullAnnularRub => "full_annular_rub",
-            Regime::RubDominated => "rub_dominated",
-        }
+    /// The label string (snake case), from the one list of class names,
+    /// [`generators::defaults::REGIME_CLASSES`] (the recipe crate needs them
+    /// too, and cannot depend on this one).
+    pub const fn as_str(self) -> &'static str {
+        generators::defaults::REGIME_CLASSES[self as usize]
     }
 
     /// Integer code (stable; the index in [`Regime::ALL`]).
     pub fn code(self) -> i64 {
-        Regime::ALL.iter().position(|r| *r == self).unwrap_or(0) as i64
+        self as i64
     }
 }

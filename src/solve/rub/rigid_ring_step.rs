@@ -1,10 +1,15 @@
 //! Time stepping against the rigid ring: one implicit 2-unknown contact
 //! solve (the rub force on the disk) per step.
 
+use super::continuation::RunEnd;
 use super::continuation::StatorEnd;
+use super::error::RubError;
+use super::history::Sample;
+use super::newton;
 use super::recorder::Recorder;
 use super::rotor_plant::DiskState;
-use super::{RubError, RubRun, RubScenario, RunEnd, Sample, newton};
+use super::run::RubRun;
+use super::scenario::RubScenario;
 use crate::contact::RigidRing;
 use crate::contact::rigid_ring::{RingContact, RingContactJacobian};
 use crate::solve::propagator::ModalState;
@@ -64,7 +69,7 @@ fn with_force(pred: &DiskState, s: &[[f64; 2]; 4], f: &[f64]) -> DiskState {
 
 pub(super) fn run(
     scenario: &RubScenario,
-    plant: &super::RotorPlant,
+    plant: &super::rotor_plant::RotorPlant,
     ring: &RigidRing,
     disk_radius_m: f64,
     initial: ModalState,

@@ -9,7 +9,7 @@
 //! the outputs is the closed-form steady state y_p(t) = Re(P e^{iΩt} +
 //! M e^{−iΩt}) per output, added when the disk is read.
 
-use super::RubError;
+use super::error::RubError;
 use crate::model::rotor::{DOFS_PER_NODE, Rotor};
 use crate::solve::modal::{Measured, rotor_first_order};
 use crate::solve::propagator::{ChainedState, ChainedStep, ModalState, Propagator, SinusoidDrive};
