@@ -3,7 +3,9 @@
 
 use super::BadInput;
 use super::rotor_arg::{RotorArg, solve_error};
-use rubgen::solve::{Campbell, CriticalSpeeds, Whirl, campbell, critical_speeds};
+use rubgen::solve::{
+    Campbell, CriticalSpeeds, Whirl, campbell, critical_speeds, grid_points_up_to,
+};
 use serde_json::json;
 
 /// Arguments of `rubgen campbell`.
@@ -77,8 +79,7 @@ pub fn diagram_and_critical(
 ) -> anyhow::Result<(Campbell, CriticalSpeeds)> {
     let to_hz = grid.last().copied().unwrap_or(0.0);
     let diagram = campbell(rotor, grid, modes).map_err(solve_error)?;
-    let critical = critical_speeds(rotor, to_hz, (to_hz.ceil() as usize).clamp(20, 2000) + 1)
-        .map_err(solve_error)?;
+    let critical = critical_speeds(rotor, to_hz, grid_points_up_to(to_hz)).map_err(solve_error)?;
     Ok((diagram, critical))
 }
 

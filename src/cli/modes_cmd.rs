@@ -5,7 +5,10 @@ use super::BadInput;
 use super::casing_cmd::{self, CasingArgs};
 use super::rotor_arg::{RotorArg, solve_error};
 use rubgen::model::rotor::Rotor;
-use rubgen::solve::{CriticalSpeeds, Mode, Whirl, critical_speeds, modes};
+use rubgen::solve::{
+    CriticalDamping, CriticalSpeeds, Mode, critical_damping, critical_speeds, grid_points_up_to,
+    modes,
+};
 use serde_json::json;
 
 /// Arguments of `rubgen modes`.
@@ -29,12 +32,6 @@ pub struct ModesArgs {
     casing_args: CasingArgs,
 }
 
-/// Critical-speed grid: 1 Hz steps bracket every crossing of a rotor this
-/// size (branches move by far less than a mode spacing per Hz).
-fn grid_points(max_speed_hz: f64) -> usize {
-    (max_speed_hz.ceil() as usize).clamp(20, 2000) + 1
-}
-
 /// Run `rubgen modes`.
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     if args.casing {
@@ -50,9 +47,13 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     let rotor = args.rotor.load()?;
     let standstill = modes(&rotor, 0.0).map_err(solve_error)?;
     let standstill: Vec<&Mode> = standstill.iter().take(args.count).collect();
-    let critical = critical_speeds(&rotor, args.max_speed_hz, grid_points(args.max_speed_hz))
-        .map_err(solve_error)?;
-    let damping = CriticalDamping::of(&rotor, &critical)?;
+    let critical = critical_speeds(
+        &rotor,
+        args.max_speed_hz,
+        grid_points_up_to(args.max_speed_hz),
+    )
+    .map_err(solve_error)?;
+    let damping = critical_damping(&rotor, &critical).map_err(solve_error)?;
     if args.json {
         let out = json!({
             "rotor_source": args.rotor.label(),
@@ -68,40 +69,6 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
         print_tables(args, &rotor, &standstill, &critical, &damping);
     }
     Ok(())
-}
-
-/// Damping ratio of the crossing mode at each critical speed.
-struct CriticalDamping {
-    forward: Vec<f64>,
-    backward: Vec<f64>,
-}
-
-impl CriticalDamping {
-    fn of(rotor: &Rotor, c: &CriticalSpeeds) -> anyhow::Result<Self> {
-        let pick = |speed: f64, whirl: Whirl| -> anyhow::Result<f64> {
-            let m = modes(rotor, speed).map_err(solve_error)?;
-            Ok(m.iter()
-                .filter(|m| m.whirl == whirl)
-                .min_by(|a, b| {
-                    (a.freq_hz - speed)
-                        .abs()
-                        .total_cmp(&(b.freq_hz - speed).abs())
-                })
-                .map_or(f64::NAN, |m| m.damping_ratio))
-        };
-        Ok(CriticalDamping {
-            forward: c
-                .forward
-                .iter()
-                .map(|&s| pick(s, Whirl::Forward))
-                .collect::<anyhow::Result<_>>()?,
-            backward: c
-                .backward
-                .iter()
-                .map(|&s| pick(s, Whirl::Backward))
-                .collect::<anyhow::Result<_>>()?,
-        })
-    }
 }
 
 fn print_tables(

@@ -76,7 +76,7 @@ pub enum ChannelArg {
 }
 
 /// The flags --input refuses: a file's run or sweep has its own physics.
-const INPUT_CONFLICTS: [&str; 19] = [
+const INPUT_CONFLICTS: [&str; 20] = [
     "speed_hz",
     "model",
     "eccentricity_m",
@@ -87,6 +87,7 @@ const INPUT_CONFLICTS: [&str; 19] = [
     "contact_stiffness_n_per_m",
     "ring_stiffness_n_per_m",
     "clearance_m",
+    "casing_node",
     "breach_penetration_m",
     "duration_s",
     "dt_s",

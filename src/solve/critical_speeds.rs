@@ -26,6 +26,52 @@ const TOLERANCE_HZ: f64 = 1e-7;
 /// Iteration cap of the root refinement (Illinois converges in ≈ 6–10).
 const MAX_ITERATIONS: usize = 60;
 
+/// Bracketing grid for the critical speeds up to `max_speed_hz`: 1 Hz
+/// steps bracket every crossing of a rotor of the paper machine's size
+/// (branches move by far less than a mode spacing per Hz), between 21 and
+/// 2 001 points.
+pub fn grid_points_up_to(max_speed_hz: f64) -> usize {
+    (max_speed_hz.ceil() as usize).clamp(20, 2000) + 1
+}
+
+/// Damping ratio of the mode that crosses the 1X line at each critical
+/// speed, in the order of [`CriticalSpeeds`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CriticalDamping {
+    /// At each forward critical speed.
+    pub forward: Vec<f64>,
+    /// At each backward critical speed.
+    pub backward: Vec<f64>,
+}
+
+/// The damping ratios at the critical speeds `c` of `rotor`: at each one,
+/// the mode of that whirl direction whose frequency is nearest the speed.
+pub fn critical_damping(rotor: &Rotor, c: &CriticalSpeeds) -> Result<CriticalDamping, SolveError> {
+    let pick = |speed: f64, whirl: Whirl| -> Result<f64, SolveError> {
+        let m = super::modal::modes(rotor, speed)?;
+        Ok(m.iter()
+            .filter(|m| m.whirl == whirl)
+            .min_by(|a, b| {
+                (a.freq_hz - speed)
+                    .abs()
+                    .total_cmp(&(b.freq_hz - speed).abs())
+            })
+            .map_or(f64::NAN, |m| m.damping_ratio))
+    };
+    Ok(CriticalDamping {
+        forward: c
+            .forward
+            .iter()
+            .map(|&s| pick(s, Whirl::Forward))
+            .collect::<Result<_, _>>()?,
+        backward: c
+            .backward
+            .iter()
+            .map(|&s| pick(s, Whirl::Backward))
+            .collect::<Result<_, _>>()?,
+    })
+}
+
 /// Critical speeds of `rotor` up to `max_speed_hz`, bracketed on a grid of
 /// `grid_points` speeds and refined by the Illinois method.
 pub fn critical_speeds(

@@ -14,7 +14,9 @@ pub mod rub;
 pub mod small_lu;
 
 pub use campbell::{Branch, Campbell, campbell};
-pub use critical_speeds::{CriticalSpeeds, critical_speeds};
+pub use critical_speeds::{
+    CriticalDamping, CriticalSpeeds, critical_damping, critical_speeds, grid_points_up_to,
+};
 pub use error::SolveError;
 pub use harmonic::{NodeResponse, Unbalance, node_response, unbalance_response};
 pub use modal::{Mode, Whirl, mac, modes};
