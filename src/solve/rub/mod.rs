@@ -15,7 +15,7 @@ mod casing_plant;
 mod continuation;
 pub mod defaults;
 mod error;
-mod flexible_step;
+mod flexible;
 mod ground_truth;
 mod history;
 mod low_rank_jacobian;
@@ -386,7 +386,7 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
                 }
                 _ => None,
             };
-            flexible_step::run(
+            flexible::run(
                 scenario,
                 &plant,
                 &casing,

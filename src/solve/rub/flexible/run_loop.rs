@@ -1,0 +1,143 @@
+//! The flexible-casing run: the time loop (predict the rotor and the
+//! casing force-free, solve the end-of-step contacts, add their effect),
+//! the recorded samples and the end state to continue from.
+
+use super::active_set::StepCache;
+use super::contact_state::{ContactState, contact_state_of};
+use super::residual::Step;
+use super::search::{Contacts, solve_contacts};
+use crate::solve::propagator::ModalState;
+use crate::solve::rub::casing_plant::CasingPlant;
+use crate::solve::rub::continuation::StatorEnd;
+use crate::solve::rub::recorder::Recorder;
+use crate::solve::rub::rotor_plant::{DiskState, RotorPlant};
+use crate::solve::rub::{FlexibleCasing, RubError, RubRun, RubScenario, RunEnd, Sample};
+
+/// Run the scenario from the rotor's `initial` deviation state and, when
+/// continuing an earlier run, its casing state and contacts (`None`: the
+/// casing at rest, out of contact).
+pub(in crate::solve::rub) fn run(
+    scenario: &RubScenario,
+    rotor: &RotorPlant,
+    casing: &CasingPlant,
+    stator: &FlexibleCasing,
+    disk_radius_m: f64,
+    initial: ModalState,
+    stator_start: Option<(ModalState, Contacts)>,
+) -> Result<RubRun, RubError> {
+    let dt = scenario.integration.dt_s;
+    let step = Step {
+        rotor,
+        casing,
+        stator,
+        disk_radius_m,
+    };
+    // (contacts: force on the disk from node j)
+    let (mut state_c, mut contacts) = stator_start.unwrap_or_else(|| (casing.rest(), Vec::new()));
+    let mut state_r = rotor.run_state(&initial, total_on_disk(&contacts));
+    let force_scale = (rotor.unbalance_force_n
+        + stator.contact_stiffness_n_per_m * scenario.breach_penetration_m)
+        .max(1.0);
+    let y0 = rotor.disk(&initial, 0.0);
+    let initial = Sample {
+        unbalance_n: rotor.unbalance_force(0.0),
+        ..record(
+            &step,
+            &state_c,
+            0.0,
+            &y0,
+            &contacts,
+            contact_state_of(&step, &state_c, &y0, &contacts),
+        )
+    };
+    let mut rec = Recorder::new(scenario, &initial);
+    let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
+    let mut cache = StepCache::default();
+    let mut before: Contacts = Vec::new(); // the contacts of the step before
+    let mut modal_forces = casing.modal_forces(&contacts); // of `contacts`
+    let mut t_end = 0.0;
+    for k in 0..max_steps {
+        let t0 = k as f64 * dt;
+        let t1 = t0 + dt;
+        t_end = t1;
+        let phasor = rotor.phasor(t1);
+        let pred = rotor.advance(&mut state_r, total_on_disk(&contacts), phasor);
+        casing.predict(&mut state_c, &modal_forces);
+        let (solved, report, contact) = solve_contacts(
+            &step,
+            &state_c,
+            &pred,
+            &contacts,
+            &before,
+            force_scale,
+            &mut cache,
+        );
+        before = std::mem::take(&mut contacts);
+        rec.stats.max_newton_iterations =
+            rec.stats.max_newton_iterations.max(report.max_iterations);
+        rec.stats.newton_iterations += report.iterations;
+        rec.stats.jacobian_factorisations += report.factorisations;
+        rec.stats.exact_jacobian_fallbacks += report.exact_fallbacks;
+        rec.stats.search_widenings += report.search_widenings;
+        rec.stats.contact_candidates += report.candidates;
+        rec.stats.unconverged_steps += usize::from(!report.converged);
+        contacts = solved;
+        modal_forces = casing.modal_forces(&contacts);
+        casing.add_end_forces(&mut state_c, &modal_forces);
+        // The end state: the prediction plus the end force's exact effect.
+        let y = step.disk_with(&pred, total_on_disk(&contacts));
+        let sample = Sample {
+            unbalance_n: rotor.unbalance_force_at(phasor),
+            ..record(&step, &state_c, t1, &y, &contacts, contact)
+        };
+        if rec.accept(&sample)? {
+            break;
+        }
+    }
+    let end = RunEnd::new(
+        scenario.rotor.clone(),
+        rotor.system_state(&state_r, total_on_disk(&contacts), t_end),
+        rotor.spin_rad_s * t_end + rotor.unbalance_phase_rad,
+        StatorEnd::FlexibleCasing {
+            params: stator.params.clone(),
+            solver_cutoff_hz: stator.solver_cutoff_hz,
+            casing: state_c,
+            contacts,
+        },
+    );
+    Ok(rec.finish(scenario, rotor.unbalance_force_n, end))
+}
+
+/// The total force of the `contacts` on the disk, N.
+fn total_on_disk(contacts: &[(usize, [f64; 2])]) -> [f64; 2] {
+    contacts
+        .iter()
+        .fold([0.0; 2], |a, (_, f)| [a[0] + f[0], a[1] + f[1]])
+}
+
+/// Sample with the casing probe displacement (modal + residual) and the
+/// contact state.
+fn record(
+    step: &Step,
+    state_c: &ModalState,
+    t: f64,
+    y: &DiskState,
+    contacts: &[(usize, [f64; 2])],
+    state: ContactState,
+) -> Sample {
+    let ring: Vec<(usize, [f64; 2])> = contacts.iter().map(|&(j, f)| (j, [-f[0], -f[1]])).collect();
+    let probe = step.stator.probe_node;
+    let out = step.casing.outputs(state_c);
+    let um = step.casing.modal_displacement(&out, probe);
+    let ur = step.casing.residual_displacement(probe, &ring);
+    Sample {
+        time_s: t,
+        disk: *y,
+        casing_m: [um[0] + ur[0], um[1] + ur[1]],
+        rub_n: total_on_disk(contacts),
+        normal_n: state.normal_n,
+        unbalance_n: [0.0, 0.0],
+        penetration_m: state.penetration_m,
+        nodes_in_contact: contacts.len() as u32,
+    }
+}
