@@ -386,15 +386,15 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
                 }
                 _ => None,
             };
-            flexible::run(
+            flexible::run(flexible::FlexibleRun {
                 scenario,
-                &plant,
-                &casing,
-                c,
+                rotor: &plant,
+                casing: &casing,
+                stator: c,
                 disk_radius_m,
                 initial,
                 stator_start,
-            )
+            })
         }
     }
 }

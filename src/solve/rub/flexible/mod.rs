@@ -19,4 +19,4 @@ mod run_loop;
 mod search;
 mod set_newton;
 
-pub(super) use run_loop::run;
+pub(super) use run_loop::{FlexibleRun, run};

@@ -13,18 +13,39 @@ use crate::solve::rub::recorder::Recorder;
 use crate::solve::rub::rotor_plant::{DiskState, RotorPlant};
 use crate::solve::rub::{FlexibleCasing, RubError, RubRun, RubScenario, RunEnd, Sample};
 
-/// Run the scenario from the rotor's `initial` deviation state and, when
-/// continuing an earlier run, its casing state and contacts (`None`: the
-/// casing at rest, out of contact).
-pub(in crate::solve::rub) fn run(
-    scenario: &RubScenario,
-    rotor: &RotorPlant,
-    casing: &CasingPlant,
-    stator: &FlexibleCasing,
-    disk_radius_m: f64,
-    initial: ModalState,
-    stator_start: Option<(ModalState, Contacts)>,
-) -> Result<RubRun, RubError> {
+/// What a flexible-casing run needs: the scenario, its rotor and casing
+/// plants, the casing as a rub partner, the disk's rim radius, and where
+/// the run starts.
+pub(in crate::solve::rub) struct FlexibleRun<'a> {
+    /// The scenario run.
+    pub(in crate::solve::rub) scenario: &'a RubScenario,
+    /// The rotor at the scenario's speed.
+    pub(in crate::solve::rub) rotor: &'a RotorPlant,
+    /// The reduced casing.
+    pub(in crate::solve::rub) casing: &'a CasingPlant,
+    /// The contact law, friction and probe node.
+    pub(in crate::solve::rub) stator: &'a FlexibleCasing,
+    /// Rim radius of the rubbing disk, m.
+    pub(in crate::solve::rub) disk_radius_m: f64,
+    /// The rotor's initial deviation state.
+    pub(in crate::solve::rub) initial: ModalState,
+    /// When continuing an earlier run, its casing state and contacts
+    /// (`None`: the casing at rest, out of contact).
+    pub(in crate::solve::rub) stator_start: Option<(ModalState, Contacts)>,
+}
+
+/// Run the scenario from the rotor's `initial` deviation state and the
+/// casing's `stator_start` (see [`FlexibleRun`]).
+pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
+    let FlexibleRun {
+        scenario,
+        rotor,
+        casing,
+        stator,
+        disk_radius_m,
+        initial,
+        stator_start,
+    } = run;
     let dt = scenario.integration.dt_s;
     let step = Step {
         rotor,
