@@ -6,12 +6,13 @@ use super::active_set::StepCache;
 use super::contact_state::{ContactState, contact_state_of};
 use super::residual::Step;
 use super::search::{Contacts, solve_contacts};
+use super::set_newton::SolveReport;
 use crate::solve::propagator::ModalState;
 use crate::solve::rub::casing_plant::CasingPlant;
 use crate::solve::rub::continuation::StatorEnd;
 use crate::solve::rub::recorder::Recorder;
 use crate::solve::rub::rotor_plant::{DiskState, RotorPlant};
-use crate::solve::rub::{FlexibleCasing, RubError, RubRun, RubScenario, RunEnd, Sample};
+use crate::solve::rub::{FlexibleCasing, RubError, RubRun, RubScenario, RunEnd, RunStats, Sample};
 
 /// What a flexible-casing run needs: the scenario, its rotor and casing
 /// plants, the casing as a rub partner, the disk's rim radius, and where
@@ -59,18 +60,7 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
     let force_scale = (rotor.unbalance_force_n
         + stator.contact_stiffness_n_per_m * scenario.breach_penetration_m)
         .max(1.0);
-    let y0 = rotor.disk(&initial, 0.0);
-    let initial = Sample {
-        unbalance_n: rotor.unbalance_force(0.0),
-        ..record(
-            &step,
-            &state_c,
-            0.0,
-            &y0,
-            &contacts,
-            contact_state_of(&step, &state_c, &y0, &contacts),
-        )
-    };
+    let initial = initial_sample(&step, &state_c, &initial, &contacts);
     let mut rec = Recorder::new(scenario, &initial);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
     let mut cache = StepCache::default();
@@ -94,14 +84,7 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
             &mut cache,
         );
         before = std::mem::take(&mut contacts);
-        rec.stats.max_newton_iterations =
-            rec.stats.max_newton_iterations.max(report.max_iterations);
-        rec.stats.newton_iterations += report.iterations;
-        rec.stats.jacobian_factorisations += report.factorisations;
-        rec.stats.exact_jacobian_fallbacks += report.exact_fallbacks;
-        rec.stats.search_widenings += report.search_widenings;
-        rec.stats.contact_candidates += report.candidates;
-        rec.stats.unconverged_steps += usize::from(!report.converged);
+        tally(&mut rec.stats, &report);
         contacts = solved;
         modal_forces = casing.modal_forces(&contacts);
         casing.add_end_forces(&mut state_c, &modal_forces);
@@ -127,6 +110,39 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
         },
     );
     Ok(rec.finish(scenario, rotor.unbalance_force_n, end))
+}
+
+/// The sample at t = 0 of the rotor's `initial` state and the casing's
+/// `state_c` with its `contacts`.
+fn initial_sample(
+    step: &Step,
+    state_c: &ModalState,
+    initial: &ModalState,
+    contacts: &[(usize, [f64; 2])],
+) -> Sample {
+    let y0 = step.rotor.disk(initial, 0.0);
+    Sample {
+        unbalance_n: step.rotor.unbalance_force(0.0),
+        ..record(
+            step,
+            state_c,
+            0.0,
+            &y0,
+            contacts,
+            contact_state_of(step, state_c, &y0, contacts),
+        )
+    }
+}
+
+/// Add a step's Newton work `report` to the run's diagnostics.
+fn tally(stats: &mut RunStats, report: &SolveReport) {
+    stats.max_newton_iterations = stats.max_newton_iterations.max(report.max_iterations);
+    stats.newton_iterations += report.iterations;
+    stats.jacobian_factorisations += report.factorisations;
+    stats.exact_jacobian_fallbacks += report.exact_fallbacks;
+    stats.search_widenings += report.search_widenings;
+    stats.contact_candidates += report.candidates;
+    stats.unconverged_steps += usize::from(!report.converged);
 }
 
 /// The total force of the `contacts` on the disk, N.
