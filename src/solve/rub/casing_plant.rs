@@ -409,8 +409,8 @@ mod tests {
         (plant, states)
     }
 
-    /// The contact search rests on these two bounds (flexible_step.rs): the
-    /// modal displacement bound is never below any node's modal
+    /// The contact search rests on these two bounds (flexible/search.rs):
+    /// the modal displacement bound is never below any node's modal
     /// displacement, and the end-response row sum bounds every node's
     /// response to the forces. Measured on this drive: the modal bound is at
     /// most 2.7× the largest node displacement; the test allows 10× (a bound

@@ -2,8 +2,8 @@
 //! n × n for n nodes in contact instead of 2n × 2n.
 //!
 //! The unknowns are the forces of the active nodes on the disk, x[2l..2l+2]
-//! for node l, and the residual is R = x − F(x) (see `flexible_step`). The
-//! relative position of node l and the disk at the end of the step is
+//! for node l, and the residual is R = x − F(x) (see `flexible::residual`).
+//! The relative position of node l and the disk at the end of the step is
 //! Δp_l = const − (C x)_l, where the coupling C (2n × 2n) is the casing's
 //! end-of-step compliance between the active nodes plus the disk's end
 //! sensitivity (the same 2 × 2 block in every column pair, since the disk
