@@ -63,11 +63,12 @@ fn extrapolate(last: [f64; 2], before: Option<[f64; 2]>) -> [f64; 2] {
 /// makes this exact is checked in every step: a node whose undeformed
 /// position is d from the predicted disk centre is, at the end of the step,
 /// at least d − B from the disk centre, where B bounds its modal
-/// displacement
-/// ([`CasingPlant::modal_displacement_bound_m`](crate::solve::rub::CasingPlant::modal_displacement_bound_m))
-/// plus its and the disk's response to the solved forces
-/// ([`force_response_bound_m`]). When B exceeds the margin used, the step
-/// is solved again with a margin of 2B (or with every node).
+/// displacement ([`CasingPlant::modal_displacement_bound_m`]) plus its and
+/// the disk's response to the solved forces ([`force_response_bound_m`]).
+/// When B exceeds the margin used, the step is solved again with a margin
+/// of 2B (or with every node).
+///
+/// [`CasingPlant::modal_displacement_bound_m`]: crate::solve::rub::CasingPlant::modal_displacement_bound_m
 pub(super) fn solve_contacts(
     step: &Step,
     state_c: &ModalState,
