@@ -4,7 +4,7 @@
 //! * [`scenario`] — what to simulate ([`RubScenario`], built with
 //!   [`RubScenario::builder`]), its defaults and its validation;
 //! * [`run`] — [`simulate`] and [`simulate_from`]: the start, the stators'
-//!   time loops (`rigid_ring_step`, `flexible_step`) and the run clock;
+//!   time loops (`rigid_ring_step`, `flexible`) and the run clock;
 //! * [`GroundTruth`], [`regime`], [`periodicity`] — the labels of a run;
 //! * [`defaults`] — the rub defaults, each with its reason.
 //!
@@ -14,7 +14,7 @@ mod casing_plant;
 mod continuation;
 pub mod defaults;
 mod error;
-mod flexible_step;
+mod flexible;
 mod ground_truth;
 mod history;
 mod low_rank_jacobian;

@@ -14,7 +14,7 @@
 use super::casing_plant::CasingPlant;
 use super::continuation::{self, RunEnd};
 use super::error::RubError;
-use super::flexible_step;
+use super::flexible::{self, FlexibleRun};
 use super::ground_truth::GroundTruth;
 use super::history::History;
 use super::rigid_ring_step;
@@ -137,15 +137,15 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
                 }
                 _ => None,
             };
-            flexible_step::run(
+            flexible::run(FlexibleRun {
                 scenario,
-                &plant,
-                &casing,
-                c,
+                rotor: &plant,
+                casing: &casing,
+                stator: c,
                 disk_radius_m,
                 initial,
                 stator_start,
-            )
+            })
         }
     }
 }
