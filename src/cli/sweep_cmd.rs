@@ -47,6 +47,7 @@ use super::scenario_args::{ScenarioArgs, check_out_dir};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use rubgen::io::{Column, SPECTRA_PART, SUMMARY_PART, sweep_companion, write_table_uncommitted};
+use rubgen::pipeline::panic_guard::catch_panic;
 use rubgen::pipeline::{RunSummary, SpectralPeak, spectrum_up_to};
 use rubgen::solve::rub::periodicity::poincare_points;
 use rubgen::solve::rub::{RubScenario, RunEnd, simulate, simulate_from};
@@ -177,11 +178,10 @@ fn run_speed(
     let start = Instant::now();
     // A panic in one scenario is recorded as that speed's failure rather
     // than aborting the sweep (the default hook still prints it).
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match from {
+    let result = catch_panic("solver", || match from {
         None => simulate(sc),
         Some(end) => simulate_from(sc, end),
-    }))
-    .map_err(|p| panic_message(p.as_ref()))
+    })
     .and_then(|r| r.map_err(|e| e.to_string()));
     let end = result.as_ref().ok().map(|run| run.end.clone());
     let outcome = result.map(|run| {
@@ -231,16 +231,6 @@ fn run_continuation(
         results.reverse();
     }
     results
-}
-
-/// A solver panic as a failure reason.
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    let message = payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown payload".into());
-    format!("solver panicked (a bug, please report it): {message}")
 }
 
 fn progress_bar(n: usize) -> ProgressBar {

@@ -4,6 +4,8 @@
 //!
 //! * [`peaks`], [`run_summary`]: one run's spectral peaks and summary
 //!   (`rubgen simulate`);
+//! * [`panic_guard`]: a scenario that panics is a recorded failure, in a
+//!   sweep as in a dataset;
 //! * [`scenario_build`]: sampled parameters → solver scenario;
 //! * [`run_scenario`]: one slot end to end (rejection candidates, chain,
 //!   windows, [`labels`], [`window_features`], [`rows`]) or [`failures`];
@@ -27,6 +29,7 @@ pub mod footer;
 pub mod labels;
 pub mod layout;
 pub mod manifest;
+pub mod panic_guard;
 pub mod peaks;
 pub mod rows;
 pub mod run_scenario;

@@ -3,9 +3,15 @@
 //! labels and features → rows; or failure records. Pure function of
 //! (recipe, index): no shared state, so thread count and sharding cannot
 //! change the result.
+//!
+//! A candidate whose simulation, or whose measurement and feature stage,
+//! panics (a bug) is recorded as a failed candidate like any other
+//! ([`catch_panic`]): kind `solver_error` (the failures table's kinds are a
+//! fixed dictionary), the panic message as reason, and the run goes on.
 
 use super::failures::Failure;
 use super::labels::window_truth;
+use super::panic_guard::catch_panic;
 use super::rows::{WindowRecord, feature_row};
 use super::scenario_build::{SimExtent, rub_scenario};
 use super::severity::{in_band, linear_orbit_gap_ratio};
@@ -13,7 +19,7 @@ use super::split_plan::split_of;
 use super::table::Row;
 use super::waveforms::{WindowSignals, waveform_row};
 use super::window_features::{casing_features, casing_unit, disk_features, reference};
-use crate::solve::rub::{RubError, RubRun, simulate};
+use crate::solve::rub::{RubError, RubRun, RubScenario, simulate};
 use features::FeatureExtractor;
 use generators::chain::{Motion, record};
 use generators::windows::window_ranges;
@@ -75,6 +81,13 @@ impl<'r> RunContext<'r> {
     }
 }
 
+/// The failure kind of a candidate that panicked.
+const PANIC_KIND: &str = "solver_error";
+
+/// How a candidate is simulated: [`simulate`] (tests substitute a solver
+/// that panics).
+type Simulator<'s> = &'s dyn Fn(&RubScenario) -> Result<RubRun, RubError>;
+
 fn failure_kind(e: &RubError) -> &'static str {
     match e {
         RubError::CasingBreach { .. } => "casing_breach",
@@ -125,6 +138,26 @@ fn draw_params(
 
 /// Runs slot `index`.
 pub fn run_slot(ctx: &RunContext, index: u64, ex: &mut FeatureExtractor) -> SlotResult {
+    run_slot_with(ctx, index, ex, &simulate)
+}
+
+/// One candidate's run under the panic guard, or the kind and reason of
+/// its failure.
+fn run_candidate(sim: Simulator, scenario: &RubScenario) -> Result<RubRun, (&'static str, String)> {
+    match catch_panic("solver", || sim(scenario)) {
+        Ok(Ok(run)) => Ok(run),
+        Ok(Err(e)) => Err((failure_kind(&e), e.to_string())),
+        Err(reason) => Err((PANIC_KIND, reason)),
+    }
+}
+
+/// [`run_slot`] with the simulator `sim`.
+fn run_slot_with(
+    ctx: &RunContext,
+    index: u64,
+    ex: &mut FeatureExtractor,
+    sim: Simulator,
+) -> SlotResult {
     let split = split_of(ctx.recipe, index);
     let attempts = match &ctx.recipe.balance {
         Balance::Rejection { max_attempts, .. } => (*max_attempts).max(1),
@@ -155,7 +188,7 @@ pub fn run_slot(ctx: &RunContext, index: u64, ex: &mut FeatureExtractor) -> Slot
             continue;
         }
         candidates += 1;
-        match simulate(&scenario) {
+        match run_candidate(sim, &scenario) {
             Ok(run) => {
                 let hit = params
                     .balance_target
@@ -172,7 +205,7 @@ pub fn run_slot(ctx: &RunContext, index: u64, ex: &mut FeatureExtractor) -> Slot
                     break;
                 }
             }
-            Err(e) => failures.push(failure(&params, split, failure_kind(&e), e.to_string())),
+            Err((kind, reason)) => failures.push(failure(&params, split, kind, reason)),
         }
     }
     let mut result = SlotResult {
@@ -186,7 +219,11 @@ pub fn run_slot(ctx: &RunContext, index: u64, ex: &mut FeatureExtractor) -> Slot
         target_met: None,
     };
     if let Some(c) = kept {
-        match rows_of(ctx, &c, split, ex) {
+        let rows = catch_panic("the measurement and feature stage", || {
+            rows_of(ctx, &c, split, ex)
+        })
+        .unwrap_or_else(|reason| Err(Box::new(failure(&c.params, split, PANIC_KIND, reason))));
+        match rows {
             Ok((rows, waveform_rows)) => {
                 result.waveform_rows = waveform_rows;
                 result.regime = Some(c.run.truth.regime.as_str());
@@ -325,4 +362,58 @@ fn rows_of(
         }));
     }
     Ok((rows, waveform_rows))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::failures::{failure_row, failures_schema};
+    use generators::RecipeBook;
+
+    fn rigid_ring_recipe() -> Recipe {
+        let text =
+            "[recipes.x]\ndescription = \"x\"\nscenarios = 2\nseed = 3\nmodel = \"rigid-ring\"\n";
+        RecipeBook::from_toml_str(text, "test")
+            .and_then(|b| b.get("x").cloned())
+            .expect("valid recipe")
+    }
+
+    fn panicking_solver(_: &RubScenario) -> Result<RubRun, RubError> {
+        panic!("boom at step 17")
+    }
+
+    /// The guarded path is the one `run_slot` (and so `generate`) takes:
+    /// a solver that panics leaves a failure record, the slot returns.
+    #[test]
+    fn a_candidate_that_panics_is_recorded_as_a_failure() {
+        let recipe = rigid_ring_recipe();
+        let ctx = RunContext::new(&recipe);
+        let mut ex = FeatureExtractor::new();
+        let r = run_slot_with(&ctx, 1, &mut ex, &panicking_solver);
+        assert!(r.rows.is_empty() && r.waveform_rows.is_empty());
+        assert_eq!((r.candidates, r.regime, r.target_met), (1, None, None));
+        assert_eq!(r.failures.len(), 1);
+        let f = &r.failures[0];
+        assert_eq!((f.scenario_id, f.attempt), (1, 0));
+        assert_eq!(f.kind, "solver_error");
+        assert_eq!(
+            f.reason,
+            "solver panicked (a bug, please report it): boom at step 17"
+        );
+        assert_eq!(f.split, r.split.as_str());
+        // It fits the failures table like any failure.
+        let batch = failures_schema().batch(&[failure_row(f)]).unwrap();
+        assert_eq!(batch.num_rows(), 1);
+    }
+
+    #[test]
+    fn a_solver_error_keeps_its_own_kind() {
+        let scenario_error = |_: &RubScenario| -> Result<RubRun, RubError> {
+            Err(RubError::NonFinite { time_s: 0.5 })
+        };
+        let recipe = rigid_ring_recipe();
+        let ctx = RunContext::new(&recipe);
+        let r = run_slot_with(&ctx, 0, &mut FeatureExtractor::new(), &scenario_error);
+        assert_eq!(r.failures[0].kind, "non_finite");
+    }
 }
