@@ -14,6 +14,8 @@ pub use atomic::{AtomicFile, IoError};
 pub use checksum::{sha256_file, write_text_atomic, write_text_uncommitted};
 pub use dataset_parquet::{DatasetWriter, ROW_GROUP_ROWS, read_batches, write_batch};
 pub use history_parquet::write_history;
-pub use sweep_files::{SPECTRA_PART, SUMMARY_PART, sweep_companion, sweep_points_path};
+pub use sweep_files::{
+    SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, SweepFiles, sweep_companion, sweep_points_path,
+};
 pub use table_parquet::{Column, write_table_uncommitted};
 pub use table_read::{Table, TableError, read_table};

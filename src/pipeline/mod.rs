@@ -4,6 +4,8 @@
 //!
 //! * [`peaks`], [`run_summary`]: one run's spectral peaks and summary
 //!   (`rubgen simulate`);
+//! * [`sweep`]: a speed sweep, in parallel or by continuation
+//!   (`rubgen sweep`);
 //! * [`panic_guard`]: a scenario that panics is a recorded failure, in a
 //!   sweep as in a dataset;
 //! * [`scenario_build`]: sampled parameters → solver scenario;
@@ -38,6 +40,7 @@ pub mod scenario_build;
 pub mod severity;
 pub mod slot_pool;
 pub mod split_plan;
+pub mod sweep;
 pub mod table;
 pub mod waveforms;
 pub mod window_features;

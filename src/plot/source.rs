@@ -5,7 +5,7 @@
 use super::PlotError;
 use super::run_data::RunData;
 use super::sweep_data::SweepData;
-use crate::io::read_table;
+use crate::io::{SWEEP_FOOTER_KEY, read_table};
 use std::path::Path;
 
 /// The data behind a picture.
@@ -23,7 +23,7 @@ impl PlotSource {
     /// (footer `rubgen.sweep`).
     pub fn open(path: &Path) -> Result<PlotSource, PlotError> {
         let table = read_table(path)?;
-        if table.metadata.contains_key("rubgen.sweep") {
+        if table.metadata.contains_key(SWEEP_FOOTER_KEY) {
             return Ok(PlotSource::Sweep(Box::new(SweepData::open(path)?)));
         }
         if table.metadata.contains_key("rubgen.parameters") {

@@ -4,8 +4,10 @@
 
 use super::PlotError;
 use super::run_data::fmt_hz;
+use crate::io::sweep_files::{points, spectra, summary};
 use crate::io::{
-    SPECTRA_PART, SUMMARY_PART, Table, read_table, sweep_companion, sweep_points_path,
+    SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, Table, read_table, sweep_companion,
+    sweep_points_path,
 };
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -137,20 +139,20 @@ fn sweep_meta(t: &Table) -> Result<Value, PlotError> {
     let path = t.path().display().to_string();
     let raw = t
         .metadata
-        .get("rubgen.sweep")
+        .get(SWEEP_FOOTER_KEY)
         .ok_or_else(|| PlotError::NotRubgenOutput {
             path: path.clone(),
-            reason: "its footer has no `rubgen.sweep`".into(),
+            reason: format!("its footer has no `{SWEEP_FOOTER_KEY}`"),
         })?;
     serde_json::from_str(raw).map_err(|e| PlotError::NotRubgenOutput {
         path,
-        reason: format!("footer `rubgen.sweep` is not JSON: {e}"),
+        reason: format!("footer `{SWEEP_FOOTER_KEY}` is not JSON: {e}"),
     })
 }
 
 fn points_of(t: &Table) -> Result<Vec<SweepPoint>, PlotError> {
-    let speed = t.f64s("speed_hz")?;
-    let radius = t.f64s("radius_m")?;
+    let speed = t.f64s(points::SPEED_HZ)?;
+    let radius = t.f64s(points::RADIUS_M)?;
     Ok(speed
         .iter()
         .zip(radius)
@@ -159,16 +161,20 @@ fn points_of(t: &Table) -> Result<Vec<SweepPoint>, PlotError> {
 }
 
 fn speeds_of(t: &Table) -> Result<Vec<SweepSpeed>, PlotError> {
-    let speed = t.f64s("speed_hz")?;
-    let status = t.strs("status")?;
-    let failure = t.strs("failure")?;
-    let regime = t.strs("regime")?;
+    let speed = t.f64s(summary::SPEED_HZ)?;
+    let status = t.strs(summary::STATUS)?;
+    let failure = t.strs(summary::FAILURE)?;
+    let regime = t.strs(summary::REGIME)?;
     Ok((0..speed.len())
         .map(|i| SweepSpeed {
             speed_hz: speed[i],
             failure: match status[i].as_deref() {
-                Some("ok") => None,
-                _ => Some(failure[i].clone().unwrap_or_else(|| "failed".into())),
+                Some(summary::STATUS_OK) => None,
+                _ => Some(
+                    failure[i]
+                        .clone()
+                        .unwrap_or_else(|| summary::STATUS_FAILED.into()),
+                ),
             },
             regime: regime[i].clone(),
         })
@@ -177,10 +183,10 @@ fn speeds_of(t: &Table) -> Result<Vec<SweepSpeed>, PlotError> {
 
 /// Rows grouped by speed (the writer emits each speed's bins contiguously).
 fn spectra_of(t: &Table) -> Result<Vec<SpeedSpectrum>, PlotError> {
-    let speed = t.f64s("speed_hz")?;
-    let freq = t.f64s("freq_hz")?;
-    let rotor = t.f64s("rotor_amp_m")?;
-    let casing = t.f64s("casing_amp_m")?;
+    let speed = t.f64s(spectra::SPEED_HZ)?;
+    let freq = t.f64s(spectra::FREQ_HZ)?;
+    let rotor = t.f64s(spectra::ROTOR_AMP_M)?;
+    let casing = t.f64s(spectra::CASING_AMP_M)?;
     let mut out: Vec<SpeedSpectrum> = Vec::new();
     for i in 0..speed.len() {
         if out.last().is_none_or(|s| s.speed_hz != speed[i]) {
