@@ -3,14 +3,12 @@
 //! row groups streamed one batch at a time so memory stays flat, written
 //! under a temporary name and renamed into place when complete.
 
+use super::parquet_write::{create_writer, parquet_error};
 use super::{AtomicFile, IoError};
 use arrow_array::RecordBatch;
 use arrow_schema::SchemaRef;
 use parquet::arrow::ArrowWriter;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use parquet::basic::{Compression, ZstdLevel};
-use parquet::file::metadata::KeyValue;
-use parquet::file::properties::WriterProperties;
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
@@ -40,13 +38,6 @@ impl std::fmt::Debug for DatasetWriter {
     }
 }
 
-fn parquet_error(path: &Path, e: &dyn std::fmt::Display) -> IoError {
-    IoError::Parquet {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
-}
-
 impl DatasetWriter {
     /// Starts `path` (as a temporary file beside it) with `schema` and the
     /// footer `metadata`.
@@ -55,19 +46,7 @@ impl DatasetWriter {
         schema: SchemaRef,
         metadata: &[(String, String)],
     ) -> Result<Self, IoError> {
-        let kv: Vec<KeyValue> = metadata
-            .iter()
-            .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
-            .collect();
-        let props = WriterProperties::builder()
-            .set_compression(Compression::ZSTD(ZstdLevel::default()))
-            .set_dictionary_enabled(true)
-            .set_max_row_group_row_count(Some(ROW_GROUP_ROWS))
-            .set_key_value_metadata(Some(kv))
-            .build();
-        let (atomic, file) = AtomicFile::create(path)?;
-        let writer =
-            ArrowWriter::try_new(file, schema, Some(props)).map_err(|e| parquet_error(path, &e))?;
+        let (atomic, writer) = create_writer(path, schema, metadata, Some(ROW_GROUP_ROWS))?;
         Ok(DatasetWriter {
             atomic,
             writer,

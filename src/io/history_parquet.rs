@@ -2,14 +2,11 @@
 //! columns named with their units, zstd-compressed, with the run's
 //! parameters and summary in the footer key-value metadata.
 
-use super::{AtomicFile, IoError};
+use super::IoError;
+use super::parquet_write::{parquet_error, write_single_batch};
 use crate::solve::rub::History;
 use arrow_array::{ArrayRef, BooleanArray, Float64Array, Int32Array, RecordBatch};
 use arrow_schema::{DataType, Field, Schema};
-use parquet::arrow::ArrowWriter;
-use parquet::basic::{Compression, ZstdLevel};
-use parquet::file::metadata::KeyValue;
-use parquet::file::properties::WriterProperties;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -58,33 +55,17 @@ pub fn write_history(
     ));
     let (fields, arrays): (Vec<Field>, Vec<ArrayRef>) = columns.into_iter().unzip();
     let schema = Arc::new(Schema::new(fields));
-    let encode = |e: &dyn std::fmt::Display| IoError::Parquet {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    };
-    let batch = RecordBatch::try_new(schema.clone(), arrays).map_err(|e| encode(&e))?;
-    let mut kv = vec![
-        KeyValue::new(
-            "rubgen.schema_version".into(),
+    let batch = RecordBatch::try_new(schema, arrays).map_err(|e| parquet_error(path, &e))?;
+    let mut footer = vec![
+        (
+            "rubgen.schema_version".to_string(),
             HISTORY_SCHEMA_VERSION.to_string(),
         ),
-        KeyValue::new(
-            "rubgen.version".into(),
+        (
+            "rubgen.version".to_string(),
             env!("CARGO_PKG_VERSION").to_string(),
         ),
     ];
-    kv.extend(
-        metadata
-            .iter()
-            .map(|(k, v)| KeyValue::new(k.clone(), v.clone())),
-    );
-    let props = WriterProperties::builder()
-        .set_compression(Compression::ZSTD(ZstdLevel::default()))
-        .set_key_value_metadata(Some(kv))
-        .build();
-    let (atomic, file) = AtomicFile::create(path)?;
-    let mut writer = ArrowWriter::try_new(file, schema, Some(props)).map_err(|e| encode(&e))?;
-    writer.write(&batch).map_err(|e| encode(&e))?;
-    writer.close().map_err(|e| encode(&e))?;
-    atomic.commit()
+    footer.extend_from_slice(metadata);
+    write_single_batch(path, &batch, &footer)?.commit()
 }

@@ -1,11 +1,13 @@
 //! Output files: Parquet written atomically (temporary name, then rename),
 //! so an interrupted or failed run never leaves a half-written file under
-//! the final name; and reading rubgen's own tables back ([`table_read`]).
+//! the final name, all with one writer set-up; and reading rubgen's own
+//! tables back ([`table_read`]).
 
 mod atomic;
 pub mod checksum;
 pub mod dataset_parquet;
 pub mod history_parquet;
+mod parquet_write;
 pub mod sweep_files;
 pub mod table_parquet;
 pub mod table_read;

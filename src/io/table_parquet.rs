@@ -2,13 +2,10 @@
 //! metadata) through an [`AtomicFile`], left uncommitted so that a caller
 //! writing several files can commit them together once all are encoded.
 
+use super::parquet_write::{parquet_error, write_single_batch};
 use super::{AtomicFile, IoError};
 use arrow_array::{ArrayRef, BooleanArray, Float64Array, Int64Array, RecordBatch, StringArray};
 use arrow_schema::{DataType, Field, Schema};
-use parquet::arrow::ArrowWriter;
-use parquet::basic::{Compression, ZstdLevel};
-use parquet::file::metadata::KeyValue;
-use parquet::file::properties::WriterProperties;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -53,31 +50,16 @@ pub fn write_table_uncommitted(
     columns: Vec<(&str, Column)>,
     metadata: &[(String, String)],
 ) -> Result<AtomicFile, IoError> {
-    let encode = |e: &dyn std::fmt::Display| IoError::Parquet {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    };
     let (fields, arrays): (Vec<Field>, Vec<ArrayRef>) = columns
         .into_iter()
         .map(|(name, c)| c.field_and_array(name))
         .unzip();
     let schema = Arc::new(Schema::new(fields));
-    let batch = RecordBatch::try_new(schema.clone(), arrays).map_err(|e| encode(&e))?;
-    let kv = metadata
-        .iter()
-        .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
-        .chain(std::iter::once(KeyValue::new(
-            "rubgen.version".into(),
-            env!("CARGO_PKG_VERSION").to_string(),
-        )))
-        .collect();
-    let props = WriterProperties::builder()
-        .set_compression(Compression::ZSTD(ZstdLevel::default()))
-        .set_key_value_metadata(Some(kv))
-        .build();
-    let (atomic, file) = AtomicFile::create(path)?;
-    let mut writer = ArrowWriter::try_new(file, schema, Some(props)).map_err(|e| encode(&e))?;
-    writer.write(&batch).map_err(|e| encode(&e))?;
-    writer.close().map_err(|e| encode(&e))?;
-    Ok(atomic)
+    let batch = RecordBatch::try_new(schema, arrays).map_err(|e| parquet_error(path, &e))?;
+    let mut footer = metadata.to_vec();
+    footer.push((
+        "rubgen.version".into(),
+        env!("CARGO_PKG_VERSION").to_string(),
+    ));
+    write_single_batch(path, &batch, &footer)
 }
