@@ -20,4 +20,4 @@ pub use sweep_files::{
     SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, SweepFiles, sweep_companion, sweep_points_path,
 };
 pub use table_parquet::{Column, write_table_uncommitted};
-pub use table_read::{Table, TableError, read_table};
+pub use table_read::{Table, TableReadError, read_table};

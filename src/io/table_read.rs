@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 /// Why a table could not be read or lacks a column.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum TableError {
+pub enum TableReadError {
     /// The file could not be opened.
     #[error("{path}: cannot open: {message}")]
     Open {
@@ -74,13 +74,13 @@ pub struct Table {
 
 /// Read every column of `path` (float, integer, boolean and string columns;
 /// others are kept by name only).
-pub fn read_table(path: &Path) -> Result<Table, TableError> {
+pub fn read_table(path: &Path) -> Result<Table, TableReadError> {
     let p = path.display().to_string();
-    let file = std::fs::File::open(path).map_err(|e| TableError::Open {
+    let file = std::fs::File::open(path).map_err(|e| TableReadError::Open {
         path: p.clone(),
         message: e.to_string(),
     })?;
-    let not_parquet = |e: &dyn std::fmt::Display| TableError::NotParquet {
+    let not_parquet = |e: &dyn std::fmt::Display| TableReadError::NotParquet {
         path: p.clone(),
         message: e.to_string(),
     };
@@ -175,17 +175,17 @@ impl Table {
         self.columns.contains_key(name)
     }
 
-    fn get(&self, name: &str) -> Result<&Values, TableError> {
+    fn get(&self, name: &str) -> Result<&Values, TableReadError> {
         self.columns
             .get(name)
-            .ok_or_else(|| TableError::MissingColumn {
+            .ok_or_else(|| TableReadError::MissingColumn {
                 path: self.path.display().to_string(),
                 column: name.to_string(),
                 found: self.columns.keys().cloned().collect::<Vec<_>>().join(", "),
             })
     }
 
-    fn wrong_type(&self, name: &str, v: &Values, expected: &'static str) -> TableError {
+    fn wrong_type(&self, name: &str, v: &Values, expected: &'static str) -> TableReadError {
         let found = match v {
             Values::F64(_) => "float64".to_string(),
             Values::I64(_) => "integer".to_string(),
@@ -193,7 +193,7 @@ impl Table {
             Values::Str(_) => "string".to_string(),
             Values::Other(t) => t.clone(),
         };
-        TableError::WrongType {
+        TableReadError::WrongType {
             path: self.path.display().to_string(),
             column: name.to_string(),
             found,
@@ -202,7 +202,7 @@ impl Table {
     }
 
     /// A float column (nulls read as NaN).
-    pub fn f64s(&self, name: &str) -> Result<&[f64], TableError> {
+    pub fn f64s(&self, name: &str) -> Result<&[f64], TableReadError> {
         match self.get(name)? {
             Values::F64(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "float64")),
@@ -210,7 +210,7 @@ impl Table {
     }
 
     /// An integer column.
-    pub fn i64s(&self, name: &str) -> Result<&[i64], TableError> {
+    pub fn i64s(&self, name: &str) -> Result<&[i64], TableReadError> {
         match self.get(name)? {
             Values::I64(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "integer")),
@@ -218,7 +218,7 @@ impl Table {
     }
 
     /// A boolean column (nulls read as false).
-    pub fn bools(&self, name: &str) -> Result<&[bool], TableError> {
+    pub fn bools(&self, name: &str) -> Result<&[bool], TableReadError> {
         match self.get(name)? {
             Values::Bool(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "boolean")),
@@ -226,7 +226,7 @@ impl Table {
     }
 
     /// A string column (nulls as `None`).
-    pub fn strs(&self, name: &str) -> Result<&[Option<String>], TableError> {
+    pub fn strs(&self, name: &str) -> Result<&[Option<String>], TableReadError> {
         match self.get(name)? {
             Values::Str(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "string")),

@@ -1,6 +1,6 @@
 //! Errors of the plot module.
 
-use crate::io::{IoError, TableError};
+use crate::io::{IoError, TableReadError};
 
 /// Why a picture could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -23,7 +23,7 @@ pub enum PlotError {
     },
     /// The input could not be read as a table.
     #[error(transparent)]
-    Table(#[from] TableError),
+    Table(#[from] TableReadError),
     /// The input is a Parquet file, but not one rubgen wrote.
     #[error("{path} is not a rubgen output: {reason}")]
     NotRubgenOutput {
