@@ -1,11 +1,5 @@
 //! `rubgen features`: compute the rub indicators of an x/y probe pair read
-//! from a CSV or Parquet file.
-//!
-//! Input formats:
-//! * CSV with a header row naming the columns; `x` and `y` are required, a
-//!   leading `t` (or any other column) is ignored unless named by
-//!   `--keyphasor-col`.
-//! * Parquet with float64 or float32 columns `x` and `y` (no nulls).
+//! from a CSV or Parquet file (formats: [`rubgen::io::signal_read`]).
 //!
 //! Every problem with the input (missing file, missing column, unparsable
 //! value, too short or constant signal, bad `--fs-hz` / `--speed-hz`) is a
@@ -13,9 +7,10 @@
 //! column or flag, the value and what is allowed.
 
 use crate::cli::BadInput;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use features::{AngleReference, FeatureExtractor, expanded_features};
-use std::path::{Path, PathBuf};
+use rubgen::io::{SignalReadError, read_signals};
+use std::path::PathBuf;
 
 /// Arguments of `rubgen features`.
 #[derive(Debug, clap::Args)]
@@ -42,24 +37,25 @@ pub struct FeaturesArgs {
     pub keyphasor_col: Option<String>,
 }
 
-/// Columns read from the input file.
-struct Signals {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    keyphasor: Option<Vec<f64>>,
-}
-
 fn bad(msg: String) -> anyhow::Error {
     anyhow::Error::new(BadInput(msg))
+}
+
+/// A reading error as an anyhow error; input errors are marked for exit 2.
+fn read_error(e: SignalReadError) -> anyhow::Error {
+    if e.is_invalid_input() {
+        bad(e.to_string())
+    } else {
+        anyhow::Error::new(e)
+    }
 }
 
 /// Run `rubgen features`.
 pub fn run(args: &FeaturesArgs) -> Result<()> {
     let path = &args.input;
-    let signals = read_signals(path, args.keyphasor_col.as_deref())?;
-    let pulses = match (&signals.keyphasor, &args.keyphasor_col) {
-        (Some(k), Some(name)) => {
-            let p = rising_edges(k);
+    let signals = read_signals(path, args.keyphasor_col.as_deref()).map_err(read_error)?;
+    let pulses = match (signals.keyphasor_pulses(), &args.keyphasor_col) {
+        (Some(p), Some(name)) => {
             if p.len() < 2 {
                 return Err(bad(format!(
                     "{}: keyphasor column `{name}` has {} pulses; need at least 13 (one per revolution, 12 revolutions)",
@@ -108,165 +104,4 @@ pub fn run(args: &FeaturesArgs) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// Fractional sample positions of the rising crossings of the mid level.
-fn rising_edges(k: &[f64]) -> Vec<f64> {
-    let (lo, hi) = k
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
-            (l.min(v), h.max(v))
-        });
-    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
-        return Vec::new();
-    }
-    let mid = 0.5 * (lo + hi);
-    (1..k.len())
-        .filter(|&i| k[i - 1] < mid && k[i] >= mid)
-        .map(|i| (i - 1) as f64 + (mid - k[i - 1]) / (k[i] - k[i - 1]))
-        .collect()
-}
-
-fn read_signals(path: &Path, keyphasor: Option<&str>) -> Result<Signals> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| bad(format!("cannot read --input {}: {e}", path.display())))?;
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    let is_parquet = match ext.as_deref() {
-        Some("parquet") | Some("pq") => true,
-        Some("csv") => false,
-        _ => bytes.starts_with(b"PAR1"),
-    };
-    if is_parquet {
-        let file = std::fs::File::open(path)
-            .map_err(|e| bad(format!("cannot read --input {}: {e}", path.display())))?;
-        read_parquet(path, file, keyphasor)
-    } else {
-        read_csv(path, &bytes, keyphasor)
-    }
-}
-
-fn read_csv(path: &Path, bytes: &[u8], keyphasor: Option<&str>) -> Result<Signals> {
-    let p = path.display();
-    let text = std::str::from_utf8(bytes)
-        .map_err(|e| bad(format!("{p}: not UTF-8 text ({e}); expected CSV")))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| {
-        bad(format!(
-            "{p}: empty file; expected a CSV header `x,y` or `t,x,y`"
-        ))
-    })?;
-    let cols: Vec<String> = header.split(',').map(|c| c.trim().to_string()).collect();
-    if cols.iter().all(|c| c.parse::<f64>().is_ok()) {
-        return Err(bad(format!(
-            "{p}: line 1 is data, but a header row is required (columns `x,y` or `t,x,y`)"
-        )));
-    }
-    let find = |name: &str| {
-        cols.iter().position(|c| c == name).ok_or_else(|| {
-            bad(format!(
-                "{p}: no column `{name}` in header [{}]; required columns: x, y",
-                cols.join(", ")
-            ))
-        })
-    };
-    let ix = find("x")?;
-    let iy = find("y")?;
-    let ik = keyphasor.map(find).transpose()?;
-    let mut wanted = vec![(ix, Vec::new()), (iy, Vec::new())];
-    if let Some(ik) = ik {
-        wanted.push((ik, Vec::new()));
-    }
-    for (lineno, line) in lines {
-        let fields: Vec<&str> = line.split(',').collect();
-        if fields.len() != cols.len() {
-            return Err(bad(format!(
-                "{p}: line {} has {} fields; the header has {}",
-                lineno + 1,
-                fields.len(),
-                cols.len()
-            )));
-        }
-        for (col, out) in wanted.iter_mut() {
-            let raw = fields[*col].trim();
-            let v: f64 = raw.parse().map_err(|_| {
-                bad(format!(
-                    "{p}: line {}, column `{}`: `{raw}` is not a number",
-                    lineno + 1,
-                    cols[*col]
-                ))
-            })?;
-            out.push(v);
-        }
-    }
-    let mut it = wanted.into_iter().map(|(_, v)| v);
-    let x = it.next().unwrap_or_default();
-    let y = it.next().unwrap_or_default();
-    Ok(Signals {
-        x,
-        y,
-        keyphasor: it.next(),
-    })
-}
-
-fn read_parquet(path: &Path, file: std::fs::File, keyphasor: Option<&str>) -> Result<Signals> {
-    use arrow_array::{Array, Float32Array, Float64Array};
-    use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-    let p = path.display();
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
-        .map_err(|e| bad(format!("{p}: not a readable Parquet file: {e}")))?;
-    let reader = builder
-        .build()
-        .with_context(|| format!("opening Parquet reader for {p}"))?;
-    let mut names = vec!["x", "y"];
-    if let Some(k) = keyphasor {
-        names.push(k);
-    }
-    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    for batch in reader {
-        let batch = batch.map_err(|e| bad(format!("{p}: cannot decode Parquet data: {e}")))?;
-        for (name, out) in names.iter().zip(cols.iter_mut()) {
-            let arr = batch.column_by_name(name).ok_or_else(|| {
-                bad(format!(
-                    "{p}: no column `{name}`; required float columns: x, y (found: {})",
-                    batch
-                        .schema()
-                        .fields()
-                        .iter()
-                        .map(|f| f.name().as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ))
-            })?;
-            if arr.null_count() > 0 {
-                return Err(bad(format!(
-                    "{p}: column `{name}` has {} null values; nulls are not allowed",
-                    arr.null_count()
-                )));
-            }
-            if let Some(a) = arr.as_any().downcast_ref::<Float64Array>() {
-                out.extend_from_slice(a.values());
-            } else if let Some(a) = arr.as_any().downcast_ref::<Float32Array>() {
-                out.extend(a.values().iter().map(|&v| f64::from(v)));
-            } else {
-                return Err(bad(format!(
-                    "{p}: column `{name}` has type {}; allowed: float64, float32",
-                    arr.data_type()
-                )));
-            }
-        }
-    }
-    let mut it = cols.into_iter();
-    let x = it.next().unwrap_or_default();
-    let y = it.next().unwrap_or_default();
-    Ok(Signals {
-        x,
-        y,
-        keyphasor: it.next(),
-    })
 }

@@ -7,16 +7,13 @@
 
 use super::error::BenchError;
 use super::noise_level::{Sensor, combined_snr_db};
-use crate::io::IoError;
+use crate::io::{IoError, ParquetFile, ParquetReadError};
 use crate::pipeline::labels::REGIME_VALUES;
 use crate::pipeline::manifest::FileEntry;
 use arrow_array::cast::AsArray;
 use arrow_array::types::{Float32Type, Float64Type, Int32Type, Int64Type};
 use arrow_array::{Array, RecordBatch};
 use arrow_schema::DataType;
-use parquet::arrow::ProjectionMask;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use std::fs::File;
 use std::path::{Path, PathBuf};
 
 /// Footer key holding the indicator definitions (JSON).
@@ -174,20 +171,13 @@ pub struct ManifestInfo {
 
 /// Indicator names and units from a footer's feature definitions, in the
 /// order of the file's columns.
-fn indicator_defs(
-    path: &Path,
-    builder: &ParquetRecordBatchReaderBuilder<File>,
-) -> Result<Vec<(String, String)>, BenchError> {
-    let kv = builder.metadata().file_metadata().key_value_metadata();
-    let text = kv
-        .and_then(|kv| kv.iter().find(|k| k.key == DEFINITIONS_KEY))
-        .and_then(|k| k.value.clone())
-        .ok_or_else(|| {
-            bad_file(
-                path,
-                format!("no footer key `{DEFINITIONS_KEY}` (not a rubgen features file)"),
-            )
-        })?;
+fn indicator_defs(path: &Path, file: &ParquetFile) -> Result<Vec<(String, String)>, BenchError> {
+    let text = file.footer_value(DEFINITIONS_KEY).ok_or_else(|| {
+        bad_file(
+            path,
+            format!("no footer key `{DEFINITIONS_KEY}` (not a rubgen features file)"),
+        )
+    })?;
     let json: serde_json::Value = serde_json::from_str(&text)
         .map_err(|e| bad_file(path, format!("footer `{DEFINITIONS_KEY}`: {e}")))?;
     let map = json
@@ -199,7 +189,7 @@ fn indicator_defs(
                 format!("footer `{DEFINITIONS_KEY}` has no `features` object"),
             )
         })?;
-    Ok(builder
+    Ok(file
         .schema()
         .fields()
         .iter()
@@ -287,15 +277,12 @@ fn column<'a>(path: &Path, b: &'a RecordBatch, name: &str) -> Result<&'a dyn Arr
 /// Appends the rows of one features file to `data` (`data.indicators`
 /// empty: taken from this file's footer).
 fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
-    let file = File::open(path).map_err(|e| {
-        BenchError::Io(IoError::File {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })
-    })?;
-    let parquet = |e: &dyn std::fmt::Display| bad_file(path, format!("cannot decode Parquet: {e}"));
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| parquet(&e))?;
-    let defs = indicator_defs(path, &builder)?;
+    let parquet = |e: ParquetReadError| match e {
+        ParquetReadError::Open { path, message } => BenchError::Io(IoError::File { path, message }),
+        other => bad_file(path, format!("cannot decode Parquet: {}", other.message())),
+    };
+    let file = ParquetFile::open(path).map_err(parquet)?;
+    let defs = indicator_defs(path, &file)?;
     if data.indicators.is_empty() {
         for (name, unit) in &defs {
             let sensor = Sensor::of_column(name).ok_or_else(|| {
@@ -322,7 +309,7 @@ fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
         .into_iter()
         .chain(data.indicators.iter().map(|c| c.name.clone()))
         .collect();
-    let schema = builder.schema().clone();
+    let schema = file.schema().clone();
     let roots = needed
         .iter()
         .map(|n| {
@@ -331,13 +318,8 @@ fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
                 .map_err(|_| bad_file(path, format!("no column `{n}`")))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let mask = ProjectionMask::roots(builder.parquet_schema(), roots);
-    let reader = builder
-        .with_projection(mask)
-        .build()
-        .map_err(|e| parquet(&e))?;
-    for batch in reader {
-        let b = batch.map_err(|e| parquet(&e))?;
+    for batch in file.batches_of(roots).map_err(parquet)? {
+        let b = batch.map_err(parquet)?;
         data.regime
             .extend(regimes(path, column(path, &b, REGIME_COLUMN)?)?);
         let ids = floats(path, "scenario_id", column(path, &b, "scenario_id")?)?;

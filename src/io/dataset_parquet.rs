@@ -3,12 +3,12 @@
 //! row groups streamed one batch at a time so memory stays flat, written
 //! under a temporary name and renamed into place when complete.
 
+use super::parquet_read::ParquetFile;
 use super::parquet_write::{create_writer, parquet_error};
 use super::{AtomicFile, IoError};
 use arrow_array::RecordBatch;
 use arrow_schema::SchemaRef;
 use parquet::arrow::ArrowWriter;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
@@ -85,16 +85,7 @@ impl DatasetWriter {
 
 /// Every record batch of a Parquet file.
 pub fn read_batches(path: &Path) -> Result<Vec<RecordBatch>, IoError> {
-    let file = File::open(path).map_err(|e| IoError::File {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
-    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
-        .and_then(|b| b.build())
-        .map_err(|e| parquet_error(path, &e))?;
-    reader
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| parquet_error(path, &e))
+    Ok(ParquetFile::open(path)?.read_all()?)
 }
 
 /// Writes `batch` to `path` atomically in one go.

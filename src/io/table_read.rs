@@ -3,9 +3,9 @@
 //! key-value metadata, with typed column access that names the file and
 //! the column when something is missing.
 
+use super::parquet_read::{ParquetFile, ParquetReadError};
 use arrow_array::{Array, BooleanArray, Float64Array, Int32Array, Int64Array, StringArray};
 use arrow_schema::DataType;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -75,35 +75,17 @@ pub struct Table {
 /// Read every column of `path` (float, integer, boolean and string columns;
 /// others are kept by name only).
 pub fn read_table(path: &Path) -> Result<Table, TableReadError> {
-    let p = path.display().to_string();
-    let file = std::fs::File::open(path).map_err(|e| TableReadError::Open {
-        path: p.clone(),
-        message: e.to_string(),
-    })?;
-    let not_parquet = |e: &dyn std::fmt::Display| TableReadError::NotParquet {
-        path: p.clone(),
-        message: e.to_string(),
-    };
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| not_parquet(&e))?;
-    let metadata = builder
-        .metadata()
-        .file_metadata()
-        .key_value_metadata()
-        .map(|kv| {
-            kv.iter()
-                .filter_map(|e| e.value.clone().map(|v| (e.key.clone(), v)))
-                .collect()
-        })
-        .unwrap_or_default();
-    let schema = builder.schema().clone();
+    let file = ParquetFile::open(path)?;
+    let metadata = file.footer();
+    let schema = file.schema().clone();
     let mut columns: BTreeMap<String, Values> = schema
         .fields()
         .iter()
         .map(|f| (f.name().clone(), empty_values(f.data_type())))
         .collect();
     let mut rows = 0;
-    for batch in builder.build().map_err(|e| not_parquet(&e))? {
-        let batch = batch.map_err(|e| not_parquet(&e))?;
+    for batch in file.batches()? {
+        let batch = batch?;
         rows += batch.num_rows();
         for (field, array) in schema.fields().iter().zip(batch.columns()) {
             if let Some(values) = columns.get_mut(field.name()) {
@@ -117,6 +99,20 @@ pub fn read_table(path: &Path) -> Result<Table, TableReadError> {
         metadata,
         rows,
     })
+}
+
+impl From<ParquetReadError> for TableReadError {
+    /// Anything but a file that cannot be opened reads as "not a readable
+    /// Parquet file".
+    fn from(e: ParquetReadError) -> Self {
+        match e {
+            ParquetReadError::Open { path, message } => TableReadError::Open { path, message },
+            other => TableReadError::NotParquet {
+                path: other.path().to_string(),
+                message: other.message().to_string(),
+            },
+        }
+    }
 }
 
 fn empty_values(t: &DataType) -> Values {
