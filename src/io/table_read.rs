@@ -3,15 +3,15 @@
 //! key-value metadata, with typed column access that names the file and
 //! the column when something is missing.
 
+use super::parquet_read::{ParquetFile, ParquetReadError};
 use arrow_array::{Array, BooleanArray, Float64Array, Int32Array, Int64Array, StringArray};
 use arrow_schema::DataType;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Why a table could not be read or lacks a column.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum TableError {
+pub enum TableReadError {
     /// The file could not be opened.
     #[error("{path}: cannot open: {message}")]
     Open {
@@ -74,36 +74,18 @@ pub struct Table {
 
 /// Read every column of `path` (float, integer, boolean and string columns;
 /// others are kept by name only).
-pub fn read_table(path: &Path) -> Result<Table, TableError> {
-    let p = path.display().to_string();
-    let file = std::fs::File::open(path).map_err(|e| TableError::Open {
-        path: p.clone(),
-        message: e.to_string(),
-    })?;
-    let not_parquet = |e: &dyn std::fmt::Display| TableError::NotParquet {
-        path: p.clone(),
-        message: e.to_string(),
-    };
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| not_parquet(&e))?;
-    let metadata = builder
-        .metadata()
-        .file_metadata()
-        .key_value_metadata()
-        .map(|kv| {
-            kv.iter()
-                .filter_map(|e| e.value.clone().map(|v| (e.key.clone(), v)))
-                .collect()
-        })
-        .unwrap_or_default();
-    let schema = builder.schema().clone();
+pub fn read_table(path: &Path) -> Result<Table, TableReadError> {
+    let file = ParquetFile::open(path)?;
+    let metadata = file.footer();
+    let schema = file.schema().clone();
     let mut columns: BTreeMap<String, Values> = schema
         .fields()
         .iter()
         .map(|f| (f.name().clone(), empty_values(f.data_type())))
         .collect();
     let mut rows = 0;
-    for batch in builder.build().map_err(|e| not_parquet(&e))? {
-        let batch = batch.map_err(|e| not_parquet(&e))?;
+    for batch in file.batches()? {
+        let batch = batch?;
         rows += batch.num_rows();
         for (field, array) in schema.fields().iter().zip(batch.columns()) {
             if let Some(values) = columns.get_mut(field.name()) {
@@ -117,6 +99,20 @@ pub fn read_table(path: &Path) -> Result<Table, TableError> {
         metadata,
         rows,
     })
+}
+
+impl From<ParquetReadError> for TableReadError {
+    /// Anything but a file that cannot be opened reads as "not a readable
+    /// Parquet file".
+    fn from(e: ParquetReadError) -> Self {
+        match e {
+            ParquetReadError::Open { path, message } => TableReadError::Open { path, message },
+            other => TableReadError::NotParquet {
+                path: other.path().to_string(),
+                message: other.message().to_string(),
+            },
+        }
+    }
 }
 
 fn empty_values(t: &DataType) -> Values {
@@ -175,17 +171,17 @@ impl Table {
         self.columns.contains_key(name)
     }
 
-    fn get(&self, name: &str) -> Result<&Values, TableError> {
+    fn get(&self, name: &str) -> Result<&Values, TableReadError> {
         self.columns
             .get(name)
-            .ok_or_else(|| TableError::MissingColumn {
+            .ok_or_else(|| TableReadError::MissingColumn {
                 path: self.path.display().to_string(),
                 column: name.to_string(),
                 found: self.columns.keys().cloned().collect::<Vec<_>>().join(", "),
             })
     }
 
-    fn wrong_type(&self, name: &str, v: &Values, expected: &'static str) -> TableError {
+    fn wrong_type(&self, name: &str, v: &Values, expected: &'static str) -> TableReadError {
         let found = match v {
             Values::F64(_) => "float64".to_string(),
             Values::I64(_) => "integer".to_string(),
@@ -193,7 +189,7 @@ impl Table {
             Values::Str(_) => "string".to_string(),
             Values::Other(t) => t.clone(),
         };
-        TableError::WrongType {
+        TableReadError::WrongType {
             path: self.path.display().to_string(),
             column: name.to_string(),
             found,
@@ -202,7 +198,7 @@ impl Table {
     }
 
     /// A float column (nulls read as NaN).
-    pub fn f64s(&self, name: &str) -> Result<&[f64], TableError> {
+    pub fn f64s(&self, name: &str) -> Result<&[f64], TableReadError> {
         match self.get(name)? {
             Values::F64(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "float64")),
@@ -210,7 +206,7 @@ impl Table {
     }
 
     /// An integer column.
-    pub fn i64s(&self, name: &str) -> Result<&[i64], TableError> {
+    pub fn i64s(&self, name: &str) -> Result<&[i64], TableReadError> {
         match self.get(name)? {
             Values::I64(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "integer")),
@@ -218,7 +214,7 @@ impl Table {
     }
 
     /// A boolean column (nulls read as false).
-    pub fn bools(&self, name: &str) -> Result<&[bool], TableError> {
+    pub fn bools(&self, name: &str) -> Result<&[bool], TableReadError> {
         match self.get(name)? {
             Values::Bool(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "boolean")),
@@ -226,7 +222,7 @@ impl Table {
     }
 
     /// A string column (nulls as `None`).
-    pub fn strs(&self, name: &str) -> Result<&[Option<String>], TableError> {
+    pub fn strs(&self, name: &str) -> Result<&[Option<String>], TableReadError> {
         match self.get(name)? {
             Values::Str(v) => Ok(v),
             other => Err(self.wrong_type(name, other, "string")),

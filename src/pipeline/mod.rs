@@ -4,6 +4,10 @@
 //!
 //! * [`peaks`], [`run_summary`]: one run's spectral peaks and summary
 //!   (`rubgen simulate`);
+//! * [`sweep`]: a speed sweep, in parallel or by continuation
+//!   (`rubgen sweep`);
+//! * [`panic_guard`]: a scenario that panics is a recorded failure, in a
+//!   sweep as in a dataset;
 //! * [`scenario_build`]: sampled parameters → solver scenario;
 //! * [`bench_scenarios`]: the two scenarios `rubgen bench` times;
 //! * [`run_scenario`]: one slot end to end (rejection candidates, chain,
@@ -29,6 +33,7 @@ pub mod footer;
 pub mod labels;
 pub mod layout;
 pub mod manifest;
+pub mod panic_guard;
 pub mod peaks;
 pub mod rows;
 pub mod run_scenario;
@@ -37,6 +42,7 @@ pub mod scenario_build;
 pub mod severity;
 pub mod slot_pool;
 pub mod split_plan;
+pub mod sweep;
 pub mod table;
 pub mod waveforms;
 pub mod window_features;
