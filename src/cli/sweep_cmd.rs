@@ -1,13 +1,13 @@
 //! `rubgen sweep`: parses the range and the scenario flags, runs the
 //! sweep of the library ([`rubgen::pipeline::sweep`]) under a progress bar,
-//! writes its files ([`rubgen::io::sweep_files`]) and prints the per-speed
+//! writes its files ([`rubgen::pipeline::sweep::files`]) and prints the per-speed
 //! results as a table or JSON.
 
 use super::BadInput;
 use super::scenario_args::{ScenarioArgs, check_out_dir};
 use indicatif::{ProgressBar, ProgressStyle};
-use rubgen::io::SweepFiles;
 use rubgen::pipeline::labels::whirl_label;
+use rubgen::pipeline::sweep::SweepFiles;
 use rubgen::pipeline::sweep::{
     Continuation, SpeedData, SpeedResult, SweepError, SweepRun, SweepSpec, run_sweep,
 };

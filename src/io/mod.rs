@@ -12,7 +12,6 @@ pub mod history_parquet;
 pub mod parquet_read;
 mod parquet_write;
 pub mod signal_read;
-pub mod sweep_files;
 pub mod table_parquet;
 pub mod table_read;
 
@@ -22,8 +21,5 @@ pub use dataset_parquet::{DatasetWriter, ROW_GROUP_ROWS, read_batches, write_bat
 pub use history_parquet::write_history;
 pub use parquet_read::{ParquetFile, ParquetReadError};
 pub use signal_read::{SignalReadError, Signals, read_signals};
-pub use sweep_files::{
-    SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, SweepFiles, sweep_companion, sweep_points_path,
-};
 pub use table_parquet::{Column, write_table_uncommitted};
 pub use table_read::{Table, TableReadError, read_table};

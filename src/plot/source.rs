@@ -5,7 +5,8 @@
 use super::PlotError;
 use super::run_data::RunData;
 use super::sweep_data::SweepData;
-use crate::io::{SWEEP_FOOTER_KEY, read_table};
+use crate::io::read_table;
+use crate::pipeline::sweep::SWEEP_FOOTER_KEY;
 use std::path::Path;
 
 /// The data behind a picture.

@@ -1,13 +1,13 @@
 //! A `rubgen sweep` output as the sweep plots read it: the bifurcation
 //! points, the per-speed status and regime, and (for waterfalls) the
-//! per-speed spectra, from the sweep's files (`crate::io::sweep_files`).
+//! per-speed spectra, from the sweep's files (`crate::pipeline::sweep::files`).
 
 use super::PlotError;
 use super::run_data::fmt_hz;
-use crate::io::sweep_files::{points, spectra, summary};
-use crate::io::{
-    SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, Table, read_table, sweep_companion,
-    sweep_points_path,
+use crate::io::{Table, read_table};
+use crate::pipeline::sweep::files::{points, spectra, summary};
+use crate::pipeline::sweep::{
+    SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, sweep_companion, sweep_points_path,
 };
 use serde_json::Value;
 use std::path::{Path, PathBuf};

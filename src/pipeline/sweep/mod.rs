@@ -3,7 +3,8 @@
 //! disk positions over the last revolutions of the steady-state window,
 //! plus the run's ground truth, its largest rotor and casing peaks and its
 //! steady-state spectra. The files it is written to are described in
-//! [`crate::io::sweep_files`].
+//! [`files`], beside the driver, with the column names its writer and
+//! the plots' reader share.
 //!
 //! * [`grid`]: the speeds of a range;
 //! * [`speed_run`]: one speed, reduced to a [`SpeedResult`];
@@ -25,11 +26,15 @@
 
 pub mod continuation;
 mod error;
+pub mod files;
 pub mod grid;
 pub mod speed_run;
 
 pub use continuation::Continuation;
 pub use error::SweepError;
+pub use files::{
+    SPECTRA_PART, SUMMARY_PART, SWEEP_FOOTER_KEY, SweepFiles, sweep_companion, sweep_points_path,
+};
 pub use grid::{MAX_SPEEDS, speed_grid};
 pub use speed_run::{POINTS_PER_SPEED, SpeedData, SpeedResult, SpeedSpectra};
 

@@ -3,8 +3,8 @@
 //! bin), each speed's bins contiguous, of every speed that succeeded (the
 //! data of `rubgen plot waterfall`).
 
-use super::super::Column;
-use crate::pipeline::sweep::SpeedResult;
+use crate::io::Column;
+use crate::pipeline::sweep::speed_run::SpeedResult;
 
 /// Spin speed, Hz.
 pub const SPEED_HZ: &str = "speed_hz";

@@ -1,8 +1,8 @@
 //! The bifurcation points table `FILE.parquet`: one row per (speed,
 //! revolution) of every speed that succeeded.
 
-use super::super::Column;
-use crate::pipeline::sweep::SpeedResult;
+use crate::io::Column;
+use crate::pipeline::sweep::speed_run::SpeedResult;
 
 /// Spin speed, Hz.
 pub const SPEED_HZ: &str = "speed_hz";

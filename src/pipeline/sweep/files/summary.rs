@@ -6,9 +6,9 @@
 //! `status`, `continued` and `wall_s` is null for a failed speed (a peak
 //! also when absent).
 
-use super::super::Column;
+use crate::io::Column;
 use crate::pipeline::labels::whirl_label;
-use crate::pipeline::sweep::SpeedResult;
+use crate::pipeline::sweep::speed_run::SpeedResult;
 use crate::pipeline::{RunSummary, SpectralPeak};
 
 /// Spin speed, Hz.

@@ -1,4 +1,4 @@
-//! The files of one `rubgen sweep` ([`crate::pipeline::sweep`]): the
+//! The files of one `rubgen sweep`, beside its driver: the
 //! bifurcation points `FILE.parquet` and its companions beside it,
 //! `FILE.summary.parquet` (one row per speed) and `FILE.spectra.parquet`
 //! (the rotor and casing amplitude spectra of every speed, for waterfall
@@ -14,8 +14,8 @@ pub mod points;
 pub mod spectra;
 pub mod summary;
 
-use super::{IoError, write_table_uncommitted};
-use crate::pipeline::sweep::SpeedResult;
+use super::speed_run::SpeedResult;
+use crate::io::{IoError, write_table_uncommitted};
 use std::path::{Path, PathBuf};
 
 /// Companion of the per-speed summary table.
