@@ -1,5 +1,5 @@
 //! V8 figures for the flexible casing (the assertions are in
-//! `tests/rub_time_step.rs`): 1X amplitude and dominant asynchronous peak of the disk's
+//! `tests/rub/time_step.rs`): 1X amplitude and dominant asynchronous peak of the disk's
 //! y displacement at dt = 1e-4, 5e-5 and 2.5e-5 s, for the 70 Hz and
 //! 100 Hz concentric rubbing states of the test.
 //!

@@ -19,14 +19,14 @@ pub const SPEED_HZ: f64 = 70.0;
 /// linear 1X response at 70 Hz is ≈ 0.045 m per kg·m, so ≈ 0.22 kg·m (a
 /// blade-loss-like load) brings a 10 mm clearance into contact at 70 Hz.
 /// Equal to the solver's provisional default (`rubgen::solve::rub::defaults`,
-/// checked by the root test `tests/defaults_agree.rs`).
+/// checked by the root test `tests/generate/defaults_agree.rs`).
 pub const UNBALANCE_KGM: f64 = 0.25;
 /// Angular position of the unbalance at t = 0, rad (choice).
 pub const UNBALANCE_PHASE_RAD: f64 = 0.0;
 /// Coulomb friction coefficient. The paper's μ = 0.1 (given for its rigid
 /// ring) ends in dry-whip backward whirl on the default rotor at most speeds
 /// (docs/calibration.md); the solver's provisional default is 0.02, and this
-/// equals it (checked by the root test `tests/defaults_agree.rs`).
+/// equals it (checked by the root test `tests/generate/defaults_agree.rs`).
 pub const FRICTION_COEFFICIENT: f64 = 0.02;
 /// Contact stiffness per ring node (and the rigid ring's support
 /// stiffness), N/m: the paper's k = 1e7 N/m.

@@ -52,7 +52,7 @@ pub enum MassMatrix {
     /// over-estimate of a low-order element, which at the paper's 10 x 64 mesh
     /// brings the simply supported default cylinder's ten lowest modes within
     /// 1.6 % of Sanders shell theory instead of 6.8 % (the V3 convergence
-    /// table in `tests/casing_shell_theory.rs`). Standard practice for
+    /// table in `tests/casing/shell_theory.rs`). Standard practice for
     /// bilinear elements (Hughes, *The Finite Element Method*, 1987, §7.3).
     #[default]
     Lumped,

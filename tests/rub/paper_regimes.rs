@@ -19,15 +19,15 @@
 //! (docs/calibration.md, finding 5): the paper's figures are on the rubbing
 //! branch, which a start from rest reaches, and so does a run-up (`sweep
 //! --continuation up`, the same 13.4 mm and force ratios 2.44 and 3.00;
-//! calibration study 7, `tests/cli_sweep.rs`). Their spectra are not
+//! calibration study 7, `tests/cli/sweep.rs`). Their spectra are not
 //! reproduced on 75 run-ups over contact stiffness, friction and unbalance
 //! either (study 9, finding 11: where the 76–83 Hz component appears at
 //! 80 Hz it whirls backward and displaces 1X). What the model gives on the
 //! rows it does not reproduce is in docs/calibration.md and the solver
 //! issue's closing notes, not asserted here; V10, the eccentric rows, is in
-//! `tests/rub_eccentric_regimes.rs`.
+//! `tests/rub/eccentric_regimes.rs`.
 
-mod common_regimes;
+use crate::common_regimes;
 
 use common_regimes::{amplitude_near, largest_asynchronous, set_contact_stiffness, summary};
 use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};

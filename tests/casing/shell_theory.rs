@@ -117,7 +117,7 @@ fn simply_supported_converges_with_refinement() {
 }
 
 /// The convergence table of the closing note:
-/// `cargo test --test casing_shell_theory -- --ignored --nocapture`.
+/// `cargo test --test casing -- shell_theory --ignored --nocapture`.
 #[test]
 #[ignore = "prints the V3 convergence table (about 4 s)"]
 fn print_convergence_table() {

@@ -4,7 +4,7 @@
 
 #[test]
 fn readme_lists_every_indicator() {
-    let readme = include_str!("../README.md");
+    let readme = include_str!("../../README.md");
     for def in features::feature_set::FEATURES {
         assert!(
             readme.contains(&format!("`{}`", def.name)),

@@ -4,7 +4,7 @@
 //! its series colours and title text; the SVG is well formed and holds the
 //! series strokes and the axis labels with their units.
 
-mod common_plot;
+use crate::common_plot;
 
 use common_plot::{
     BLUE, ORANGE, RED, check_png, check_svg, scratch, simulate_small, svg_texts, sweep_small,

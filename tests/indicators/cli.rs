@@ -4,8 +4,8 @@
 //! Parquet data by brute force, the per-noise-level counts; and bad input
 //! (exit code 2, the path and what is missing named, nothing written).
 
-mod common_bench;
-mod common_generate;
+use crate::common_bench;
+use crate::common_generate;
 use arrow_array::Array;
 use arrow_array::cast::AsArray;
 use arrow_array::types::{Float64Type, Int32Type};

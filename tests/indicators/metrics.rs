@@ -2,7 +2,7 @@
 //! known values for separable and identical distributions, brute-force
 //! pair counts (property tests), and the noise-level grouping.
 
-mod common_bench;
+use crate::common_bench;
 use common_bench::brute_auc;
 use proptest::prelude::*;
 use rubgen::indicator_bench::noise_level::{combined_snr_db, noise_levels};

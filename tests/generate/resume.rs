@@ -2,7 +2,7 @@
 //! under a final name, and `--resume` completes it to exactly the data of
 //! an uninterrupted run.
 
-mod common_generate;
+use crate::common_generate;
 use common_generate::*;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};

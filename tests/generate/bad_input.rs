@@ -2,7 +2,7 @@
 //! with a message naming the file, the recipe, the key, the value and the
 //! allowed range; exit code 2; nothing written.
 
-mod common_generate;
+use crate::common_generate;
 use common_generate::*;
 
 const BASE: &str = r#"

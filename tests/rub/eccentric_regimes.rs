@@ -21,7 +21,7 @@
 //! 55/65/75/90 Hz) and what each row gives are in docs/calibration.md,
 //! study 8 and finding 10.
 
-mod common_regimes;
+use crate::common_regimes;
 
 use common_regimes::{amplitude_near, is_synchronous, set_contact_stiffness, summary};
 use rubgen::contact::ClearanceGeometry;

@@ -1,7 +1,7 @@
 //! DESIGN.md section 6: the same (recipe, seed) gives the same data on any
 //! thread count and any sharding.
 
-mod common_generate;
+use crate::common_generate;
 use common_generate::*;
 use std::path::Path;
 

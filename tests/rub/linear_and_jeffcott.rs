@@ -14,7 +14,7 @@
 //! so (a r − k_s r0)² + (b r − μ k_s r0)² = (UΩ²)² with a = k + k_s − mΩ²,
 //! b = cΩ + μ k_s: a quadratic in r.
 
-mod common;
+use crate::common;
 use common::*;
 use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::rotor::Rotor;

@@ -1,5 +1,5 @@
 //! The pipeline's mapping from sampled parameters to the solver scenario
-//! (the two crates' defaults agree: tests/defaults_agree.rs).
+//! (the two crates' defaults agree: tests/generate/defaults_agree.rs).
 
 use generators::{RecipeBook, Sampler, defaults as g};
 use rubgen::model::casing::CasingParams;

@@ -29,7 +29,7 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 
 /// `modes --json` carries the documented keys; the forward critical speeds
 /// are the paper's 48.1 and 151.9 Hz within 0.5 % (same reference as
-/// tests/rotor_default_modes.rs), ascending.
+/// tests/rotor/default_modes.rs), ascending.
 #[test]
 fn modes_json_contract() {
     let v = json(&["modes", "--json"]);
@@ -80,7 +80,7 @@ fn write_temp(name: &str, text: &str) -> std::path::PathBuf {
 /// Bad input: exit code 2 and a message naming the file, the key and the range.
 #[test]
 fn bad_rotor_file_exits_2_with_a_clear_message() {
-    let good = include_str!("../examples/rotors/paper_default.toml");
+    let good = include_str!("../../examples/rotors/paper_default.toml");
     let cases = [
         (
             "negative_length.toml",

@@ -4,7 +4,7 @@
 
 use rubgen::model::rotor::{Rotor, RotorError};
 
-const EXAMPLE: &str = include_str!("../examples/rotors/paper_default.toml");
+const EXAMPLE: &str = include_str!("../../examples/rotors/paper_default.toml");
 
 #[test]
 fn shipped_example_is_the_default_rotor() {

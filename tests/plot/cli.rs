@@ -5,7 +5,7 @@
 //! output, an unknown kind or format, an unwritable output, bad options)
 //! exits with code 2, names what is wrong, and leaves no file behind.
 
-mod common_plot;
+use crate::common_plot;
 
 use arrow_array::{Float64Array, RecordBatch};
 use arrow_schema::{DataType, Field, Schema};

@@ -6,7 +6,7 @@
 //! ρ recomputed independently from the row's own parameters through the
 //! frequency-domain unbalance response.
 
-mod common_generate;
+use crate::common_generate;
 
 use common_generate::{decoded, generate_ok, scratch, small_recipes, split_files};
 use rubgen::model::rotor::Rotor;

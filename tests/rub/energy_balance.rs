@@ -43,7 +43,7 @@
 //! velocities are outputs of the same exact modal propagator the solver
 //! uses, built here with extra outputs).
 
-mod common;
+use crate::common;
 use common::jeffcott::{C, DISK_RADIUS_M, K, M, jeffcott};
 use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::rotor::{DOFS_PER_NODE, Rotor};

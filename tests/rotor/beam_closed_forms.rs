@@ -10,7 +10,7 @@
 //!   solve (ρ²I/(κG)) ω⁴ − (ρA + ρI k² + ρIk² E/(κG)) ω² + EI k⁴ = 0; the
 //!   lower root is the bending mode.
 
-mod common;
+use crate::common;
 use common::*;
 use rubgen::model::Material;
 use std::f64::consts::PI;

@@ -3,7 +3,7 @@
 //! null in `no_rub` rows (they were in almost all of them, which gave the
 //! class away), and what it reads is the floor's RMS.
 
-mod common_generate;
+use crate::common_generate;
 use common_generate::*;
 use generators::defaults::{ACCELERATION_FLOOR_RMS_M_PER_S2, DISPLACEMENT_FLOOR_RMS_M};
 use std::path::Path;

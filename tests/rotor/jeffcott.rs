@@ -13,7 +13,7 @@
 //! c at the disk, entered as a zero-stiffness "bearing". The only
 //! approximation left is round-off, so the tolerance is 1e-6 relative.
 
-mod common;
+use crate::common;
 use common::*;
 use rubgen::model::rotor::{Bearing, Disk, Rotor};
 use rubgen::solve::{Unbalance, modes, unbalance_response};

@@ -1,0 +1,17 @@
+//! `rubgen generate`: scenario building, bad input, class balance, determinism
+//! across threads and shards, the noise floor, resume; and the defaults the
+//! generator and solver crates share.
+//!
+//! One test binary per area (linking each binary costs time on a 2-core
+//! machine); each module is one former test file, named after its
+//! reference case.
+
+mod bad_input;
+mod balance;
+#[path = "../common_generate/mod.rs"]
+mod common_generate;
+mod defaults_agree;
+mod determinism;
+mod noise_floor;
+mod resume;
+mod scenario_build;
