@@ -63,7 +63,13 @@ fn flexible_case(speed_hz: f64, unbalance_kgm: f64, friction: f64, dt_s: f64) ->
         friction,
         ClearanceGeometry::concentric(),
     ));
-    RubScenario::builder(Rotor::paper_default(), casing, speed_hz)
+    case(casing, speed_hz, unbalance_kgm, dt_s)
+}
+
+/// The default rotor on `stator`: step `dt_s`, from the linear steady
+/// state, at most 4 s.
+fn case(stator: Stator, speed_hz: f64, unbalance_kgm: f64, dt_s: f64) -> RubScenario {
+    RubScenario::builder(Rotor::paper_default(), stator, speed_hz)
         .unbalance_kgm(unbalance_kgm)
         .integration(Integration {
             dt_s,
@@ -150,15 +156,7 @@ fn rigid_ring_case(
         friction: Friction::coulomb(0.02),
         geometry: ClearanceGeometry::concentric(),
     });
-    RubScenario::builder(Rotor::paper_default(), ring, speed_hz)
-        .unbalance_kgm(unbalance_kgm)
-        .integration(Integration {
-            dt_s,
-            max_duration_s: 4.0,
-            start: Start::LinearSteadyState,
-            ..Integration::default()
-        })
-        .build()
+    case(ring, speed_hz, unbalance_kgm, dt_s)
 }
 
 /// U = 0.25 kg·m, μ = 0.02 (measured: continuous rub-dominated forward
