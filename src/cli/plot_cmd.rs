@@ -76,7 +76,7 @@ pub enum ChannelArg {
 }
 
 /// The flags --input refuses: a file's run or sweep has its own physics.
-const INPUT_CONFLICTS: [&str; 20] = [
+const INPUT_CONFLICTS: [&str; 22] = [
     "speed_hz",
     "model",
     "eccentricity_m",
@@ -93,6 +93,8 @@ const INPUT_CONFLICTS: [&str; 20] = [
     "dt_s",
     "start",
     "rotor",
+    "rotor_alpha_per_s",
+    "rotor_beta_s",
     "casing_thickness_m",
     "casing_length_m",
     "casing_bc",

@@ -13,15 +13,35 @@ pub struct RotorArg {
     /// with the equivalent disk of DESIGN.md section 2a.
     #[arg(long, value_name = "FILE.toml")]
     pub rotor: Option<PathBuf>,
+    /// Rayleigh structural damping of the shaft, mass-proportional α, 1/s
+    /// (replaces the rotor file's `structural_damping.alpha_per_s`; each
+    /// shaft element gets C_e = α M_e + β K_e, so a mode at ω gets
+    /// ζ ≈ α/(2ω) + βω/2; `rubgen modes` prints the resulting ratios).
+    #[arg(long, value_name = "PER_S", allow_negative_numbers = true)]
+    pub rotor_alpha_per_s: Option<f64>,
+    /// Rayleigh structural damping of the shaft, stiffness-proportional
+    /// β, s (replaces the rotor file's `structural_damping.beta_s`).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub rotor_beta_s: Option<f64>,
 }
 
 impl RotorArg {
     /// Load and validate the rotor; errors are bad input (exit code 2).
     pub fn load(&self) -> anyhow::Result<Rotor> {
-        match &self.rotor {
-            None => Ok(Rotor::paper_default()),
-            Some(path) => Rotor::from_toml_file(path).map_err(|e| BadInput(e.to_string()).into()),
+        let mut rotor = match &self.rotor {
+            None => Rotor::paper_default(),
+            Some(path) => Rotor::from_toml_file(path).map_err(|e| BadInput(e.to_string()))?,
+        };
+        if let Some(alpha) = self.rotor_alpha_per_s {
+            rotor.structural_damping.alpha_per_s = alpha;
         }
+        if let Some(beta) = self.rotor_beta_s {
+            rotor.structural_damping.beta_s = beta;
+        }
+        rotor
+            .validate("--rotor-alpha-per-s / --rotor-beta-s")
+            .map_err(|e| BadInput(e.to_string()))?;
+        Ok(rotor)
     }
 
     /// A short label of the rotor's origin for reports.

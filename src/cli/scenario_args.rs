@@ -199,7 +199,7 @@ impl ScenarioArgs {
 
     /// The scenario parameters as JSON (for reports and file footers).
     pub fn parameters_json(&self, sc: &RubScenario) -> serde_json::Value {
-        serde_json::json!({
+        let mut v = serde_json::json!({
             "speed_hz": sc.speed_hz,
             "model": self.model.label(),
             "unbalance_kgm": sc.unbalance_kgm,
@@ -211,7 +211,13 @@ impl ScenarioArgs {
             "clearance_m": sc.clearance_m(),
             "breach_penetration_m": sc.breach_penetration_m,
             "dt_s": sc.integration.dt_s,
-        })
+        });
+        // Only when set, so that a run without it reports what it always did.
+        let damping = sc.rotor.structural_damping;
+        if !damping.is_none() {
+            v["rotor_structural_damping"] = serde_json::json!(damping);
+        }
+        v
     }
 }
 

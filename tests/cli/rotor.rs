@@ -150,3 +150,24 @@ fn help_is_complete() {
         assert!(campbell.contains(flag), "campbell --help lacks {flag}");
     }
 }
+
+/// `--rotor-beta-s` adds the shaft's Rayleigh damping: `modes` reports a
+/// higher damping ratio for the first standstill mode than the bearings'
+/// alone; an out-of-range value is bad input (exit 2) naming the key.
+#[test]
+fn structural_damping_flags() {
+    let plain = json(&["modes", "--json"]);
+    let damped = json(&["modes", "--json", "--rotor-beta-s", "1e-4"]);
+    let z0 = numbers(&plain["standstill_damping_ratio"]);
+    let z1 = numbers(&damped["standstill_damping_ratio"]);
+    assert!(z1[0] > z0[0], "{z1:?} vs {z0:?}");
+    assert_eq!(
+        damped["rotor"]["structural_damping"]["beta_s"].as_f64(),
+        Some(1e-4)
+    );
+    assert!(plain["rotor"].get("structural_damping").is_none());
+    let out = rubgen(&["modes", "--rotor-beta-s", "-1"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("structural_damping.beta_s"), "{err}");
+}

@@ -26,6 +26,7 @@ pub fn uniform_beam(
         disks: vec![],
         bearings: vec![],
         supports,
+        structural_damping: Default::default(),
     }
 }
 

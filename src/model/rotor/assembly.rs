@@ -6,7 +6,7 @@
 //! Rigid supports are applied by removing the fixed DOFs
 //! ([`RotorMatrices::constrained`]).
 
-use super::{Rotor, ShaftElement};
+use super::{Rotor, ShaftElement, StructuralDamping};
 use faer::Mat;
 
 /// Number of DOFs per shaft node: x, y, θx, θy.
@@ -17,7 +17,7 @@ pub const DOFS_PER_NODE: usize = 4;
 pub struct RotorMatrices {
     /// Mass matrix, symmetric positive definite on the free DOFs.
     pub mass: Mat<f64>,
-    /// Damping matrix (bearings).
+    /// Damping matrix (bearings, and the shaft's structural damping).
     pub damping: Mat<f64>,
     /// Gyroscopic matrix per unit spin speed (rad/s), skew-symmetric.
     pub gyroscopic: Mat<f64>,
@@ -91,6 +91,18 @@ impl Rotor {
                     out.mass[(base + a, base + b)] += e.mass[(a, b)];
                     out.stiffness[(base + a, base + b)] += e.stiffness[(a, b)];
                     out.gyroscopic[(base + a, base + b)] += e.gyroscopic[(a, b)];
+                }
+            }
+            if !self.structural_damping.is_none() {
+                let StructuralDamping {
+                    alpha_per_s,
+                    beta_s,
+                } = self.structural_damping;
+                for a in 0..8 {
+                    for b in 0..8 {
+                        out.damping[(base + a, base + b)] +=
+                            alpha_per_s * e.mass[(a, b)] + beta_s * e.stiffness[(a, b)];
+                    }
                 }
             }
         }

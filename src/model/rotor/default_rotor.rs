@@ -72,6 +72,7 @@ impl Rotor {
                 polar_inertia_kgm2: DISK_POLAR_INERTIA_KGM2,
                 radius_m: DISK_RADIUS_M,
             }],
+            structural_damping: Default::default(),
             bearings: vec![
                 Bearing::isotropic(1, BEARING_STIFFNESS_N_PER_M, BEARING_DAMPING_NS_PER_M),
                 Bearing::isotropic(3, BEARING_STIFFNESS_N_PER_M, BEARING_DAMPING_NS_PER_M),

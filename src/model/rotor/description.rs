@@ -29,7 +29,8 @@
 //! fixed = ["x", "y"]
 //! ```
 
-use super::{Bearing, Disk, RotorError};
+use super::structural_damping::{MAX_ALPHA_PER_S, MAX_BETA_S};
+use super::{Bearing, Disk, RotorError, StructuralDamping};
 use crate::model::Material;
 use serde::{Deserialize, Serialize};
 
@@ -100,6 +101,9 @@ pub struct Rotor {
     /// Rigid constraints (for validation cases; real rotors use bearings).
     #[serde(default)]
     pub supports: Vec<Support>,
+    /// Rayleigh damping of the shaft elements (default none).
+    #[serde(default, skip_serializing_if = "StructuralDamping::is_none")]
+    pub structural_damping: StructuralDamping,
 }
 
 impl Rotor {
@@ -183,11 +187,27 @@ impl Rotor {
         for (i, s) in self.supports.iter().enumerate() {
             check_node(format!("supports[{i}].node"), s.node)?;
         }
-        Ok(())
+        validate_structural_damping(&self.structural_damping, &bad)
     }
 }
 
 type Bad<'a> = dyn Fn(String, f64, &str) -> RotorError + 'a;
+
+fn validate_structural_damping(d: &StructuralDamping, bad: &Bad) -> Result<(), RotorError> {
+    let in_range = |key: &str, v: f64, hi: f64| {
+        if v.is_finite() && (0.0..=hi).contains(&v) {
+            Ok(())
+        } else {
+            Err(bad(key.into(), v, &format!("a value in [0, {hi}]")))
+        }
+    };
+    in_range(
+        "structural_damping.alpha_per_s",
+        d.alpha_per_s,
+        MAX_ALPHA_PER_S,
+    )?;
+    in_range("structural_damping.beta_s", d.beta_s, MAX_BETA_S)
+}
 
 fn positive(key: String, v: f64, bad: &Bad) -> Result<(), RotorError> {
     if v.is_finite() && v > 0.0 {

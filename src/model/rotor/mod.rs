@@ -15,6 +15,7 @@ mod description;
 mod disk;
 mod error;
 mod shaft_element;
+pub mod structural_damping;
 
 pub use assembly::{DOFS_PER_NODE, RotorMatrices};
 pub use bearing::Bearing;
@@ -22,3 +23,4 @@ pub use description::{Dof, ElementSpec, Rotor, Support};
 pub use disk::Disk;
 pub use error::RotorError;
 pub use shaft_element::{ElementMatrix, ShaftElement, ShaftMatrices};
+pub use structural_damping::StructuralDamping;
