@@ -4,8 +4,8 @@
 //! casing into labelled vibration datasets for machinery diagnostics. The
 //! physics follows Liu, Lu & Feng, "Harmonic Frequency Analysis of
 //! Asynchronous Motion in a Rubbing Rotor System with Flexible Casing
-//! Constraint", Aerospace 2026, 13, 298; `DESIGN.md` is the technical
-//! reference.
+//! Constraint", Aerospace 2026, 13, 298; the README's section "The model
+//! and its references" and `docs/` are the technical reference.
 //!
 //! This crate is the model, its solvers and the dataset pipeline; data
 //! flows down this list:

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 pub struct RotorArg {
     /// Rotor description (TOML: elements, disks, bearings, optional material
     /// and supports; see the README). Default: the paper's overhung rotor
-    /// with the equivalent disk of DESIGN.md section 2a.
+    /// with its equivalent disk (README, "The default rotor").
     #[arg(long, value_name = "FILE.toml")]
     pub rotor: Option<PathBuf>,
     /// Rayleigh structural damping of the shaft, mass-proportional α, 1/s
@@ -32,12 +32,12 @@ impl RotorArg {
             None => Rotor::paper_default(),
             Some(path) => Rotor::from_toml_file(path).map_err(|e| BadInput(e.to_string()))?,
         };
-        if let Some(alpha) = self.rotor_alpha_per_s {
-            rotor.structural_damping.alpha_per_s = alpha;
+        if self.rotor_alpha_per_s.is_none() && self.rotor_beta_s.is_none() {
+            return Ok(rotor);
         }
-        if let Some(beta) = self.rotor_beta_s {
-            rotor.structural_damping.beta_s = beta;
-        }
+        let d = &mut rotor.structural_damping;
+        d.alpha_per_s = self.rotor_alpha_per_s.unwrap_or(d.alpha_per_s);
+        d.beta_s = self.rotor_beta_s.unwrap_or(d.beta_s);
         rotor
             .validate("--rotor-alpha-per-s / --rotor-beta-s")
             .map_err(|e| BadInput(e.to_string()))?;
@@ -47,7 +47,7 @@ impl RotorArg {
     /// A short label of the rotor's origin for reports.
     pub fn label(&self) -> String {
         match &self.rotor {
-            None => "default (paper Table 1, equivalent disk of DESIGN.md 2a)".into(),
+            None => "default (paper Table 1 with the equivalent disk of the README)".into(),
             Some(p) => p.display().to_string(),
         }
     }

@@ -1,4 +1,4 @@
-//! Where every file of a dataset directory lives (DESIGN.md section 5):
+//! Where every file of a dataset directory lives (docs/dataset.md):
 //!
 //! ```text
 //! DIR/features/{train,validation,test}-KKKKK-of-NNNNN.parquet

@@ -1,5 +1,5 @@
-//! The features table: one row per scenario × analysis window (DESIGN.md
-//! section 5). [`features_schema`] is the layout, [`feature_row`] builds
+//! The features table: one row per scenario × analysis window
+//! (docs/dataset.md lists every column). [`features_schema`] is the layout, [`feature_row`] builds
 //! one row in the same column order.
 //!
 //! Columns, in order: identifiers (`scenario_id`, `group_id`, `split`,

@@ -1,4 +1,4 @@
-//! The optional waveform table (DESIGN.md section 5): one row per scenario
+//! The optional waveform table (docs/dataset.md): one row per scenario
 //! × analysis window with the recorded channels as fixed-size `float32`
 //! lists (disk probes A and B, each casing sensor; null for a casing node
 //! the solver did not record) and the keyphasor pulse sample indices

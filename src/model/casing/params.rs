@@ -9,8 +9,8 @@ use std::str::FromStr;
 
 /// The casing defaults, in one place, each with its reason.
 pub mod defaults {
-    /// Inner (contact) radius, m: DESIGN.md section 2 reads Table 1's
-    /// d1 = 400 mm as the casing inner diameter (10 mm clearance to the
+    /// Inner (contact) radius, m: Table 1's d1 = 400 mm read as the casing
+    /// inner diameter (10 mm clearance to the
     /// 380 mm disk).
     pub const INNER_RADIUS_M: f64 = 0.200;
     /// Wall thickness, m. The paper does not give it. 5 mm is a typical
@@ -21,8 +21,9 @@ pub mod defaults {
     /// The resulting static radial stiffness at a ring node is 2.0e7 N/m
     /// (point load; 6.7e7 N/m for a load spread over ±22.5°), so one node in
     /// contact through the paper's k = 1e7 N/m gives 6.7e6 N/m in series:
-    /// the 6–7e6 N/m DESIGN.md section 2a asks for a constrained mode near
-    /// 80 Hz.
+    /// the 6–7e6 N/m that puts the rotor's contact-constrained mode near
+    /// 80 Hz (the first reading of the paper's ≈ 80 Hz component;
+    /// docs/calibration.md records what the calibration found since).
     pub const THICKNESS_M: f64 = 0.005;
     /// Axial length, m. Not given by the paper; chosen with [`THICKNESS_M`]
     /// (see there). 0.32 m is 0.8 casing diameters: it spans the disk with

@@ -1,6 +1,6 @@
 //! The default rotor: the paper's overhung fan rotor (Liu, Lu & Feng,
-//! Aerospace 2026, 13, 298, Table 1 and section 3.1) as read in DESIGN.md
-//! section 2a.
+//! Aerospace 2026, 13, 298, Table 1 and section 3.1) with the equivalent
+//! disk explained below.
 //!
 //! | node | z (mm) | what sits there |
 //! |------|--------|-----------------|
@@ -13,8 +13,8 @@
 //! The paper's bladed assembly is "a rigid body carrying the equivalent
 //! mass"; a literal 380 × 15 mm solid steel disk on a 200 mm overhang puts the
 //! first mode near 73–79 Hz, not at the reported 48.1 Hz. The equivalent disk
-//! below (38.5 kg, I_d = 0.130 kg·m², I_p = 0.260 kg·m²) is the one fitted in
-//! DESIGN.md section 2a to the paper's two reported critical speeds, 48.1 Hz
+//! below (38.5 kg, I_d = 0.130 kg·m², I_p = 0.260 kg·m²) is fitted to the
+//! paper's two reported critical speeds, 48.1 Hz
 //! (disk pitching) and 151.9 Hz (overall bending).
 
 use super::{Bearing, Disk, ElementSpec, Rotor};
@@ -32,11 +32,11 @@ pub const OVERHANG_DIAMETER_M: f64 = 0.070;
 pub const SHAFT_DIAMETER_M: f64 = 0.060;
 /// Disk outer diameter d2 = 380 mm (paper Table 1), so the rim radius is 190 mm.
 pub const DISK_RADIUS_M: f64 = 0.190;
-/// Equivalent disk mass, kg (DESIGN.md section 2a fit to 48.1 / 151.9 Hz).
+/// Equivalent disk mass, kg (fitted to 48.1 / 151.9 Hz, see the module docs).
 pub const DISK_MASS_KG: f64 = 38.5;
-/// Equivalent disk diametral inertia, kg·m² (DESIGN.md section 2a).
+/// Equivalent disk diametral inertia, kg·m² (the same fit).
 pub const DISK_DIAMETRAL_INERTIA_KGM2: f64 = 0.130;
-/// Equivalent disk polar inertia, kg·m² (DESIGN.md section 2a; = 2 I_d as
+/// Equivalent disk polar inertia, kg·m² (the same fit; = 2 I_d as
 /// for a thin disk).
 pub const DISK_POLAR_INERTIA_KGM2: f64 = 0.260;
 /// Bearing stiffness, N/m, both bearings, x and y — paper Table 1.
@@ -47,8 +47,8 @@ pub const BEARING_DAMPING_NS_PER_M: f64 = 1000.0;
 pub const DISK_NODE: usize = 0;
 
 impl Rotor {
-    /// The paper's overhung rotor with the equivalent disk of DESIGN.md
-    /// section 2a. Its forward critical speeds are 48.1 Hz and 151.9 Hz
+    /// The paper's overhung rotor with the equivalent disk of the module
+    /// docs. Its forward critical speeds are 48.1 Hz and 151.9 Hz
     /// (checked by the test suite against the paper's reported values).
     pub fn paper_default() -> Rotor {
         let half_span = BEARING_SPAN_M / 2.0;

@@ -33,7 +33,8 @@ pub enum RubError {
         time_s: f64,
     },
     /// The disk went through the casing: a penetration beyond the physical
-    /// bound is not a rub regime but a casing breach (DESIGN.md section 2a).
+    /// bound is not a rub regime but a casing breach (README, "Simulating one
+    /// rub scenario").
     #[error(
         "casing breach at t = {time_s:.4} s: penetration {penetration_m:.4} m exceeds the bound {bound_m:.4} m (whirl radius {whirl_radius_m:.4} m)"
     )]
