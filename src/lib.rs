@@ -93,6 +93,18 @@
 //! assert!(run.truth.max_whirl_radius_m < 0.010);
 //! ```
 
+/// `assert!` in test and debug builds and with the `invariant-checks`
+/// feature (which every `cargo test` turns on, in any profile); nothing in
+/// the release build users run. For the solver's internal invariants.
+#[macro_export]
+macro_rules! invariant {
+    ($($arg:tt)+) => {
+        if cfg!(any(debug_assertions, feature = "invariant-checks")) {
+            assert!($($arg)+);
+        }
+    };
+}
+
 pub mod contact;
 pub mod indicator_bench;
 pub mod io;

@@ -516,7 +516,7 @@ fn channel_features(
         sb.spacing_hz,
     ];
     let defs = FEATURES.iter().filter(|d| d.scope == Scope::Channel);
-    debug_assert_eq!(defs.clone().count(), values.len());
+    assert_eq!(defs.clone().count(), values.len());
     for (d, v) in defs.zip(values) {
         out.push((format!("{prefix}{}", d.name), v, d.unit == SIGNAL_UNITS));
     }

@@ -23,10 +23,13 @@ pub struct Problem {
 #[derive(Debug, thiserror::Error)]
 pub enum RecipeError {
     /// The file could not be read.
-    #[error("{file}: cannot read the recipe file: {source}")]
+    #[error("{file}: cannot read the recipe file (looked at {looked_at}): {source}")]
     Read {
-        /// The file.
+        /// The file, as given.
         file: PathBuf,
+        /// Where it was looked for: the path made absolute against the
+        /// current directory.
+        looked_at: String,
         /// The I/O error.
         source: std::io::Error,
     },
@@ -46,13 +49,15 @@ pub enum RecipeError {
         /// The key.
         key: String,
     },
-    /// The requested recipe is not in the file.
-    #[error("{file}: no recipe `{recipe}`; available: {available}")]
+    /// The requested recipe is in none of the sources.
+    #[error("{file}: no recipe `{recipe}`{suggestion}; available: {available}")]
     UnknownRecipe {
-        /// The file.
+        /// The sources searched (the built-in recipes and any file).
         file: PathBuf,
         /// The requested name.
         recipe: String,
+        /// `; did you mean `NAME`?` for a close name, else empty.
+        suggestion: String,
         /// The names in the file, comma-separated.
         available: String,
     },

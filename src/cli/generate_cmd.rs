@@ -4,8 +4,9 @@
 
 use super::BadInput;
 use anyhow::Result;
-use generators::{RecipeBook, shard_indices};
+use generators::shard_indices;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rubgen::pipeline::built_in_recipes;
 use rubgen::pipeline::dataset::check_output;
 use rubgen::pipeline::{
     DEFAULT_CHUNK_SCENARIOS, GenerateOptions, Job, Layout, PipelineError, ShardId, finalize,
@@ -20,9 +21,11 @@ use std::time::Instant;
 pub struct GenerateArgs {
     /// Recipe name (see `rubgen list`).
     pub recipe: String,
-    /// Recipe file.
-    #[arg(long, default_value = "datasets.toml", value_name = "FILE")]
-    pub recipes: PathBuf,
+    /// A recipe file laid over the built-in recipes: its recipes are added,
+    /// and replace built-in ones of the same name (`rubgen list` shows each
+    /// recipe's source).
+    #[arg(long, value_name = "FILE")]
+    pub recipes: Option<PathBuf>,
     /// Output directory (default: datasets/RECIPE).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -41,6 +44,11 @@ pub struct GenerateArgs {
     /// Keep the finished work of an interrupted run.
     #[arg(long)]
     pub resume: bool,
+    /// When --out holds another dataset (another recipe, seed, scenario
+    /// count or shard count), remove its files first instead of refusing.
+    /// Shards of the same dataset are kept.
+    #[arg(long, conflicts_with = "resume")]
+    pub overwrite: bool,
     /// Also write the waveform table (on anyway when the recipe's
     /// `output.waveforms` is true).
     #[arg(long)]
@@ -93,7 +101,8 @@ fn progress_bar(total: u64) -> ProgressBar {
 
 /// Run `rubgen generate`.
 pub fn run(args: &GenerateArgs) -> Result<()> {
-    let book = RecipeBook::load(&args.recipes).map_err(|e| bad(e.to_string()))?;
+    let book =
+        built_in_recipes::recipe_book(args.recipes.as_deref()).map_err(|e| bad(e.to_string()))?;
     let recipe = book
         .get(&args.recipe)
         .map_err(|e| bad(e.to_string()))?
@@ -102,7 +111,7 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
         .map_err(|p| {
             bad(format!(
                 "{}: recipe `{}` (with the command-line overrides): {p}",
-                args.recipes.display(),
+                book.origin(&args.recipe).unwrap_or(book.file()).display(),
                 args.recipe
             ))
         })?;
@@ -141,6 +150,7 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
         resume: args.resume,
         chunk_scenarios: args.chunk_scenarios,
         waveforms: args.waveforms,
+        overwrite: args.overwrite,
     };
     let bar = progress_bar(range.end - range.start);
     let started = Instant::now();

@@ -99,8 +99,8 @@ impl SortedScores {
     /// guarantee, checked in debug builds), with `n_excluded` inputs left
     /// out before.
     pub fn from_sorted(values: Vec<(f64, bool)>, n_excluded: u64) -> Self {
-        debug_assert!(values.iter().all(|v| v.0.is_finite()));
-        debug_assert!(values.windows(2).all(|w| w[0].0 <= w[1].0));
+        crate::invariant!(values.iter().all(|v| v.0.is_finite()));
+        crate::invariant!(values.windows(2).all(|w| w[0].0 <= w[1].0));
         let n_pos = values.iter().filter(|v| v.1).count() as u64;
         SortedScores {
             n_neg: values.len() as u64 - n_pos,

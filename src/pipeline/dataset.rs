@@ -11,6 +11,7 @@ use super::failures::{failure_row, failures_schema};
 use super::footer::footer;
 use super::layout::{Layout, ShardId};
 use super::manifest::{Counts, FileEntry, ShardManifest};
+use super::out_dir_guard::{DatasetIdentity, check_out_dir};
 use super::rows::{FEATURES_SCHEMA_VERSION, features_schema};
 use super::run_scenario::{RunContext, SlotResult};
 use super::slot_pool::run_chunks;
@@ -59,6 +60,9 @@ pub struct GenerateOptions {
     pub chunk_scenarios: u64,
     /// Write the waveform table (also on when the recipe asks for it).
     pub waveforms: bool,
+    /// Remove another dataset found in `out_dir` instead of refusing it
+    /// ([`super::out_dir_guard`]).
+    pub overwrite: bool,
 }
 
 impl GenerateOptions {
@@ -381,6 +385,12 @@ pub fn generate(
     let range = shard_indices(job.recipe.scenarios, o.shard.index, o.shard.of)
         .map_err(|e| PipelineError::BadOutput(e.to_string()))?;
     let waveforms = o.waveforms_on(job.recipe);
+    let identity = DatasetIdentity {
+        recipe: job.name.into(),
+        recipe_toml: job.recipe_toml.clone(),
+        shards: o.shard.of,
+    };
+    check_out_dir(&layout, &identity, o.overwrite)?;
     prepare_output(&layout, o.shard, waveforms)?;
     if o.resume {
         if let Some(m) = completed_shard(&layout, job, o.shard) {

@@ -5,11 +5,11 @@ use super::rows::FEATURES_SCHEMA_VERSION;
 use super::window_features::definitions_json;
 use generators::Recipe;
 
-/// Git commit of this build: `RUBGEN_GIT_HASH` at build time (CI and the
-/// Slurm script export it), else `unknown`. (No build script: it would
-/// rerun on every commit and cost rebuilds.)
+/// Git commit of this build, from the build script (`build.rs`): the
+/// commit of the checkout it was built from, `RUBGEN_GIT_HASH` when the
+/// build environment sets it, else `unknown`.
 pub fn git_hash() -> &'static str {
-    option_env!("RUBGEN_GIT_HASH").unwrap_or("unknown")
+    env!("RUBGEN_GIT_HASH")
 }
 
 /// The footer of the files of `recipe_name` / `recipe` (TOML `recipe_toml`).

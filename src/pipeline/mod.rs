@@ -8,13 +8,16 @@
 //!   (`rubgen sweep`);
 //! * [`panic_guard`]: a scenario that panics is a recorded failure, in a
 //!   sweep as in a dataset;
+//! * [`built_in_recipes`]: the recipes compiled into the binary, with a
+//!   user's file over them;
 //! * [`scenario_build`]: sampled parameters → solver scenario;
 //! * [`bench_scenarios`]: the two scenarios `rubgen bench` times;
 //! * [`run_scenario`]: one slot end to end (rejection candidates, chain,
 //!   windows, [`labels`], [`window_features`], [`rows`]) or [`failures`];
 //! * [`split_plan`]: the split of a slot, known before it runs;
 //! * [`dataset`]: the generate driver ([`chunks`] for resume, [`layout`]
-//!   of the output directory, [`footer`] metadata, [`manifest`] and
+//!   of the output directory, [`out_dir_guard`] (one dataset per
+//!   directory), [`footer`] metadata, [`manifest`] and
 //!   finalize), built on the generic [`table`]; the optional
 //!   [`waveforms`] table.
 //!
@@ -24,6 +27,7 @@
 //! scenarios (the rigid ring moves as a whole, so every node is known).
 
 pub mod bench_scenarios;
+pub mod built_in_recipes;
 pub mod chunks;
 pub mod dataset;
 pub mod error;
@@ -33,6 +37,7 @@ pub mod footer;
 pub mod labels;
 pub mod layout;
 pub mod manifest;
+pub mod out_dir_guard;
 pub mod panic_guard;
 pub mod peaks;
 pub mod rows;

@@ -1,6 +1,7 @@
 //! `rubgen generate`: scenario building, bad input, class balance, determinism
 //! across threads and shards, the noise floor, resume; and the defaults the
-//! generator and solver crates share.
+//! generator and solver crates share; one dataset per output directory and
+//! the built-in recipes.
 //!
 //! One test binary per area (linking each binary costs time on a 2-core
 //! machine); each module is one former test file, named after its
@@ -13,5 +14,6 @@ mod common_generate;
 mod defaults_agree;
 mod determinism;
 mod noise_floor;
+mod out_dir;
 mod resume;
 mod scenario_build;

@@ -7,12 +7,15 @@ use serde_path_to_error::Segment;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// All recipes of one file, validated, by name.
+/// Recipes by name, validated, each with the source it came from (a file,
+/// or a label such as the built-in recipes'); [`RecipeBook::overlay`]
+/// stacks one book over another.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RecipeBook {
     file: PathBuf,
     recipes: BTreeMap<String, Recipe>,
     sources: BTreeMap<String, String>,
+    origins: BTreeMap<String, PathBuf>,
 }
 
 impl RecipeBook {
@@ -20,6 +23,10 @@ impl RecipeBook {
     pub fn load(file: impl AsRef<Path>) -> Result<RecipeBook, RecipeError> {
         let file = file.as_ref().to_path_buf();
         let text = std::fs::read_to_string(&file).map_err(|source| RecipeError::Read {
+            looked_at: std::path::absolute(&file)
+                .unwrap_or_else(|_| file.clone())
+                .display()
+                .to_string(),
             file: file.clone(),
             source,
         })?;
@@ -56,6 +63,7 @@ impl RecipeBook {
             file: file.clone(),
             recipes: BTreeMap::new(),
             sources: BTreeMap::new(),
+            origins: BTreeMap::new(),
         };
         for (name, value) in recipes {
             let mut recipe = parse_one(&file, &name, &value)?;
@@ -69,14 +77,31 @@ impl RecipeBook {
             // A table parsed from TOML always serialises back to TOML.
             let source = toml::to_string(&value).unwrap_or_default();
             book.sources.insert(name.clone(), source);
+            book.origins.insert(name.clone(), file.clone());
             book.recipes.insert(name, recipe);
         }
         Ok(book)
     }
 
-    /// The file the recipes came from.
+    /// The source the recipes came from (for an overlaid book, every
+    /// source, `+`-separated, the overriding one last).
     pub fn file(&self) -> &Path {
         &self.file
+    }
+
+    /// `top`'s recipes added to this book's, replacing any of the same
+    /// name: the built-in recipes with a user's file over them.
+    pub fn overlay(mut self, top: RecipeBook) -> RecipeBook {
+        self.file = PathBuf::from(format!("{} + {}", self.file.display(), top.file.display()));
+        self.recipes.extend(top.recipes);
+        self.sources.extend(top.sources);
+        self.origins.extend(top.origins);
+        self
+    }
+
+    /// Where the named recipe came from.
+    pub fn origin(&self, name: &str) -> Option<&Path> {
+        self.origins.get(name).map(PathBuf::as_path)
     }
 
     /// The recipe names, sorted.
@@ -99,8 +124,24 @@ impl RecipeBook {
             .ok_or_else(|| RecipeError::UnknownRecipe {
                 file: self.file.clone(),
                 recipe: name.to_string(),
+                suggestion: self
+                    .closest_name(name)
+                    .map(|n| format!("; did you mean `{n}`?"))
+                    .unwrap_or_default(),
                 available: self.recipes.keys().cloned().collect::<Vec<_>>().join(", "),
             })
+    }
+
+    /// The recipe name closest to `name` by edit distance, if it is close:
+    /// at most a third of the longer name's characters changed (a typo or
+    /// two, not another word).
+    fn closest_name(&self, name: &str) -> Option<&str> {
+        self.recipes
+            .keys()
+            .map(|k| (strsim::levenshtein(k, name), k))
+            .filter(|(d, k)| 3 * d <= k.chars().count().max(name.chars().count()))
+            .min()
+            .map(|(_, k)| k.as_str())
     }
 
     /// The recipe's table as written (re-serialised TOML, without the

@@ -210,7 +210,7 @@ fn fixed_interface_modes(
                 let line = h.physical_line(s, &shape);
                 for (local, val) in line.into_iter().enumerate() {
                     if let Some(eq) = numbering.eq_of_dof[s * d + local] {
-                        debug_assert!(eq >= nb || val == 0.0);
+                        crate::invariant!(eq >= nb || val == 0.0);
                         if eq >= nb {
                             v[eq - nb] = val;
                         }

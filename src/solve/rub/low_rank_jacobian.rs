@@ -56,7 +56,7 @@ impl LowRankJacobian {
     ) -> Self {
         let n = dyads.len();
         let dofs = 2 * n;
-        debug_assert_eq!(casing.len(), dofs * dofs);
+        crate::invariant!(casing.len() == dofs * dofs);
         let mut w = Vec::with_capacity(n * dofs);
         let mut p = Vec::with_capacity(n);
         for (l, dyad) in dyads.iter().enumerate() {

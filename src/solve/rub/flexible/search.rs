@@ -110,7 +110,7 @@ pub(super) fn solve_contacts(
             let far = nearest_far_nodes(step, &start.out, &y, &solved, bound_m);
             solved.near.extend(far);
             let state = contact_state(step, &y, &solved.near, &contacts);
-            if cfg!(debug_assertions) {
+            if cfg!(any(debug_assertions, feature = "invariant-checks")) {
                 check_search(step, &start.out, &y, &nodes, &solved, &state);
             }
             return (contacts, solved.report, state);

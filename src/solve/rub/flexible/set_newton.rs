@@ -75,7 +75,7 @@ pub(super) fn solve_active_set(
     };
     let frozen_is_exact = |x: &[f64]| {
         let sure = frozen_slip_is_exact(step, pred, &set, &frozen, x, &start, force_scale);
-        if cfg!(debug_assertions) && sure {
+        if cfg!(any(debug_assertions, feature = "invariant-checks")) && sure {
             // The bound's claim, checked in test builds: the exact and the
             // frozen residuals differ by at most 1 % of the tolerance.
             let (mut exact, mut held) = (vec![0.0; x.len()], vec![0.0; x.len()]);
