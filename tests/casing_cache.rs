@@ -1,6 +1,6 @@
 //! The reduced-casing cache is bounded: a run that samples the casing
 //! geometry per scenario must not keep every model (memory flat in the
-//! scenario count, DESIGN.md section 8). Its own test binary, so no other
+//! scenario count, docs/design.md, section 4.5). Its own test binary, so no other
 //! test touches the process-wide cache meanwhile.
 
 use rubgen::model::casing::cache::CACHE_CAPACITY;

@@ -1,4 +1,4 @@
-//! V4 (DESIGN.md section 3): the Craig–Bampton reduced casing against the
+//! V4 (docs/validation.md): the Craig–Bampton reduced casing against the
 //! full casing model, default parameters.
 
 use rubgen::model::casing::linalg::{eigenvalue_to_hz, sym_generalized_eigen};
@@ -22,7 +22,7 @@ fn full_frequencies_hz(p: &CasingParams) -> Vec<f64> {
 }
 
 /// Every full-model mode below the cut-off is reproduced within 0.5 %
-/// (DESIGN.md V4), matched in ascending order (a missing or spurious mode
+/// (V4, docs/validation.md), matched in ascending order (a missing or spurious mode
 /// would shift the order and fail).
 #[test]
 fn reduced_frequencies_within_half_percent_below_cutoff() {

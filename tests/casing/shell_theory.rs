@@ -1,4 +1,4 @@
-//! V3 (DESIGN.md section 3): the simply supported casing against exact
+//! V3 (docs/validation.md): the simply supported casing against exact
 //! thin-shell theory, plus the thin-ring limit and the rigid-body count.
 //!
 //! Reference: the Navier solution of the shear-diaphragm cylinder with the
@@ -72,7 +72,7 @@ fn max_abs(e: &[(usize, usize, f64, f64)]) -> f64 {
 }
 
 /// V3: lowest 10 (m, n) pairs within 2 % at the paper's 10 x 64 mesh
-/// (DESIGN.md tolerance for a default-class mesh).
+/// (V3's tolerance for a default-class mesh, docs/validation.md).
 #[test]
 fn simply_supported_lowest_ten_within_two_percent_at_default_mesh() {
     let e = errors(&ss_params(10, 64, MassMatrix::Lumped), 10);

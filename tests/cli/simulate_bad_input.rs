@@ -1,5 +1,5 @@
-//! `rubgen simulate` refuses bad input before any work (issue 5, DESIGN.md
-//! section 7): negative speed, eccentricity beyond the clearance,
+//! `rubgen simulate` refuses bad input before any work (docs/design.md,
+//! section 4.4): negative speed, eccentricity beyond the clearance,
 //! non-finite values, duration beyond the stated limit, an unwritable
 //! `--out` → exit code 2, a message naming the parameter, and no output
 //! file (nor temporary file) left behind.

@@ -1,4 +1,4 @@
-//! DESIGN.md section 7: bad input is refused before any scenario runs,
+//! docs/design.md, section 4.4: bad input is refused before any scenario runs,
 //! with a message naming the file, the recipe, the key, the value and the
 //! allowed range; exit code 2; nothing written.
 

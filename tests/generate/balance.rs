@@ -1,5 +1,5 @@
-//! Severity screening under rejection balancing (DESIGN.md section 5, issue
-//! 6 "class balance"): a slot aiming at a class with a severity band only
+//! Severity screening under rejection balancing (docs/dataset.md, "Class
+//! balance"): a slot aiming at a class with a severity band only
 //! simulates draws whose linear orbit-to-gap ratio ρ lies in the band, and
 //! every row records ρ. Checked on the rows of a small rigid-ring dataset
 //! against the bands of `tests/data/generate_small.toml` (`screened`), with

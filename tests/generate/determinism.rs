@@ -1,4 +1,4 @@
-//! DESIGN.md section 6: the same (recipe, seed) gives the same data on any
+//! docs/design.md, section 4.3: the same (recipe, seed) gives the same data on any
 //! thread count and any sharding.
 
 use crate::common_generate;

@@ -1,4 +1,4 @@
-//! DESIGN.md section 7: an interrupted run leaves no half-written file
+//! docs/design.md, section 4.4: an interrupted run leaves no half-written file
 //! under a final name, and `--resume` completes it to exactly the data of
 //! an uninterrupted run.
 

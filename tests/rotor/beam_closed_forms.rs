@@ -52,7 +52,7 @@ fn timoshenko_pinned_hz(l: f64, d: f64, n: usize) -> f64 {
 /// Slender (L/d = 100) pinned–pinned shaft. At L/d = 100 shear and rotary
 /// inertia lower mode n by ≈ (nπ r_g/L)²(1 + E/κG) with r_g = d/4, i.e.
 /// 0.02 % for n = 1 and 0.2 % for n = 3 — inside the 0.5 % tolerance of
-/// DESIGN.md V2, so Euler–Bernoulli is the reference at this slenderness.
+/// V2 (docs/validation.md), so Euler–Bernoulli is the reference at this slenderness.
 /// Convergence is checked against the exact Timoshenko value (the theory the
 /// element implements): the error must fall with every refinement.
 #[test]

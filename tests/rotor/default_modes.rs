@@ -1,10 +1,10 @@
-//! V1 and gyroscopic behaviour of the default rotor (DESIGN.md section 2a).
+//! V1 and gyroscopic behaviour of the default rotor (docs/design.md, section 2).
 //!
 //! Reference: Liu, Lu & Feng, Aerospace 2026, 13, 298, section 3.1 — the
 //! unconstrained rotor's first two critical speeds are 48.1 Hz (disk
-//! pitching) and 151.9 Hz (overall bending). Issue 2 asks for 0.5 %
-//! (DESIGN.md V1 allows 1 %); the paper quotes three significant figures,
-//! so 0.5 % is well above its rounding (0.1 %).
+//! pitching) and 151.9 Hz (overall bending). These tests ask for 0.5 %
+//! (V1's design target in docs/validation.md is 1 %); the paper quotes
+//! three significant figures, so 0.5 % is well above its rounding (0.1 %).
 
 use rubgen::model::rotor::Rotor;
 use rubgen::solve::{Whirl, campbell, critical_speeds};
@@ -72,8 +72,8 @@ fn forward_branches_rise_and_backward_branches_fall() {
 
 /// At standstill an isotropic rotor's modes come in equal pairs; at speed
 /// the first pair splits and the first mode has the ≈1 % damping ratio that
-/// DESIGN.md section 2a quotes for the paper's bearings (0.5–2 % accepted:
-/// the figure there is given as "about 1 %").
+/// the paper's bearings give (docs/design.md, section 2: 1.14 % at the
+/// critical speed; 0.5–2 % accepted).
 #[test]
 fn first_mode_damping_is_about_one_percent() {
     let modes = rubgen::solve::modes(&Rotor::paper_default(), 48.1).unwrap();

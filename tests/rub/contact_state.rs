@@ -3,7 +3,7 @@
 //! when some node penetrates the disk rim, and then carries a normal force.
 //!
 //! Why a test: the contact fraction and the impacts per revolution are
-//! ground-truth labels (DESIGN.md section 5), computed from the number of
+//! ground-truth labels (README, "Labels"), computed from the number of
 //! nodes in contact. Until 2026-12-15 a node that had come out of contact
 //! could stay in the solver's active set with a force at the Newton
 //! tolerance (≈ 1e-5 N) instead of exactly zero, and was counted as a

@@ -1,4 +1,4 @@
-//! V10 (DESIGN.md section 3): the paper's eccentric rows (Liu, Lu & Feng
+//! V10 (docs/validation.md): the paper's eccentric rows (Liu, Lu & Feng
 //! 2026, section 3.4: the casing centre offset by 5 mm, gaps of 15 mm and
 //! 5 mm), each asserted on the part the model reproduces. Default rotor,
 //! default flexible casing (10 x 64 shell), μ = 0.02, offset along +x,

@@ -1,4 +1,4 @@
-//! V5 and V6 of DESIGN.md section 3.
+//! V5 and V6 (docs/validation.md).
 //!
 //! V5: the linear (contact-free) unbalance steady state reached by time
 //! integration from rest equals the frequency-domain solution
@@ -141,7 +141,7 @@ fn closed_form_radius(omega: f64) -> f64 {
 
 /// Above the natural frequency (ω_n = 316 rad/s ≈ 50.3 Hz) the free orbit
 /// (≈ 0.32 mm at 1.2 ω_n) exceeds the 0.2 mm clearance; with ζ = 5 % and
-/// μ = 0.05 the synchronous full rub is stable. Tolerance 1 % (DESIGN.md V6);
+/// μ = 0.05 the synchronous full rub is stable. Tolerance 1 % (V6, docs/validation.md);
 /// the step's error is O((Ωh)²) ≈ 1e-3 relative in the force history.
 #[test]
 fn v6_jeffcott_full_annular_rub_matches_closed_form() {

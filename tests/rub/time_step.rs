@@ -1,10 +1,10 @@
-//! V8 of DESIGN.md section 3: time-step convergence. Halving the step
+//! V8 (docs/validation.md): time-step convergence. Halving the step
 //! (1e-4 s, the default, to 5e-5 s) must move the 1X amplitude of the
 //! disk's y displacement by < 0.5 % and the dominant asynchronous frequency
 //! by < 0.2 Hz, for the 70 Hz and 100 Hz concentric cases.
 //!
 //! The cases are the bounded rubbing states the current (provisional,
-//! DESIGN.md section 2a) defaults give at those speeds on the default rotor
+//! docs/design.md, section 3) defaults give at those speeds on the default rotor
 //! in the flexible casing (10 x 64 shell, k_c = 1e7 N/m per node), started
 //! from the linear steady state: with the paper's μ = 0.1 both speeds end in
 //! dry-whip casing breach, so μ = 0.02 (now also the provisional default);
@@ -47,7 +47,7 @@ use rubgen::solve::rub::{
     FlexibleCasing, Integration, RubScenario, Start, Stator, defaults, simulate,
 };
 
-/// DESIGN.md V8 limits.
+/// V8 limits (docs/validation.md).
 const MAX_1X_CHANGE: f64 = 5e-3;
 const MAX_ASYNC_SHIFT_HZ: f64 = 0.2;
 /// A peak within this distance of a multiple of the spin frequency counts
