@@ -1,4 +1,4 @@
-//! Benchmark (issue 4): every indicator for 1 s of 4 channels at 10 kHz
+//! Benchmark: every indicator for 1 s of 4 channels at 10 kHz
 //! (two x/y probe pairs, e.g. disk and casing). Target: under 2 ms.
 //!
 //! Run: `cargo bench -p rubgen-features --bench features`.

@@ -1,4 +1,4 @@
-//! Known multi-tone signals with white Gaussian noise at 20 dB SNR (issue 4):
+//! Known multi-tone signals with white Gaussian noise at 20 dB SNR:
 //! 1X/2X amplitudes within 2 %, phases within 2°.
 //!
 //! Reference: the tone amplitudes and phases are the inputs (exact by

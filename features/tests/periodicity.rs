@@ -1,4 +1,4 @@
-//! Periodicity from Poincaré samples (issue 4: a 1/3X signal as at the
+//! Periodicity from Poincaré samples (a 1/3X signal as at the
 //! paper's eccentric 55 Hz reports period-3) and the paper's section 3.4
 //! frequency clustering as a number.
 //!

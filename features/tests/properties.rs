@@ -1,4 +1,4 @@
-//! Property tests (issue 4): random finite inputs never panic and give only
+//! Property tests: random finite inputs never panic and give only
 //! finite outputs; degenerate inputs get a typed error, never NaN.
 
 use features::{AngleReference, FeatureError, compute_features, feature_names};

@@ -2,7 +2,7 @@
 //! `P = γ1 e^{iω1 t} + γ2 e^{iω2 t}` with `γ1/γ2 = 3` (Liu, Lu, Feng 2026,
 //! section 3.3.2). Reference: exact by construction — the frequencies `f1`,
 //! `f2` and the amplitude ratio `γ2/γ1 = 1/3` are the inputs.
-//! Targets (V12 / issue 4): frequencies to 0.1 %, amplitude ratio to 0.5 %,
+//! Targets (V12, docs/validation.md): frequencies to 0.1 %, amplitude ratio to 0.5 %,
 //! orbit classified lobed; `ω2 = −ω1` → the full spectrum shows reverse whirl.
 
 mod common;

@@ -1,6 +1,6 @@
-//! The README lists every indicator of the feature stage (issue: "every
-//! indicator documented and listed in the README"); this keeps the list in
-//! step with `features::FEATURES`.
+//! The README lists every indicator of the feature stage (every indicator
+//! is documented and listed there); this keeps the list in step with
+//! `features::FEATURES`.
 
 #[test]
 fn readme_lists_every_indicator() {

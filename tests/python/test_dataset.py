@@ -1,4 +1,4 @@
-"""Real clients read a generated dataset: pyarrow and polars (issue 6).
+"""Real clients read a generated dataset: pyarrow and polars.
 
 Run by `.ci/run` after `cargo test`:
 

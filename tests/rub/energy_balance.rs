@@ -1,4 +1,4 @@
-//! V7 (README, "Validation"): energy balance over whole steady-state periods.
+//! V7 (docs/validation.md): energy balance over whole steady-state periods.
 //!
 //! **Which balance.** The spin is imposed (constant ω), so the rotor's
 //! energy equation is the one of its *translational* motion. Dotting the
@@ -52,7 +52,7 @@ use rubgen::solve::propagator::Propagator;
 use rubgen::solve::rub::{History, Integration, Periodicity, RubScenario, Start, Stator, simulate};
 use std::f64::consts::PI;
 
-/// Tolerance of V7 (README, "Validation"; relative to the unbalance work).
+/// Tolerance of V7 (docs/validation.md; relative to the unbalance work).
 const V7_TOLERANCE: f64 = 0.01;
 
 /// Work terms over an interval, J.

@@ -23,8 +23,8 @@
 //! reproduced on 75 run-ups over contact stiffness, friction and unbalance
 //! either (study 9, finding 11: where the 76–83 Hz component appears at
 //! 80 Hz it whirls backward and displaces 1X). What the model gives on the
-//! rows it does not reproduce is in docs/calibration.md and the solver
-//! issue's closing notes, not asserted here; V10, the eccentric rows, is in
+//! rows it does not reproduce is in docs/calibration.md, not asserted
+//! here; V10, the eccentric rows, is in
 //! `tests/rub/eccentric_regimes.rs`.
 
 use crate::common_regimes;
