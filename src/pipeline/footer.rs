@@ -1,7 +1,7 @@
 //! Footer key-value metadata of every dataset Parquet file.
 
 use super::labels::taxonomy_json;
-use super::rows::FEATURES_SCHEMA_VERSION;
+use super::rows::{FEATURES_SCHEMA_VERSION, features_column_roles};
 use super::window_features::definitions_json;
 use generators::Recipe;
 
@@ -21,7 +21,7 @@ pub fn footer(
     shard: &str,
 ) -> Vec<(String, String)> {
     let kv = |k: &str, v: String| (format!("rubgen.{k}"), v);
-    vec![
+    let mut meta = vec![
         kv("schema_version", FEATURES_SCHEMA_VERSION.into()),
         kv("version", env!("CARGO_PKG_VERSION").into()),
         kv("git_hash", git_hash().into()),
@@ -32,5 +32,19 @@ pub fn footer(
         kv("seed", recipe.seed.to_string()),
         kv("label_taxonomy", taxonomy_json().to_string()),
         kv("feature_definitions", definitions_json(recipe).to_string()),
-    ]
+    ];
+    if table == "features" {
+        meta.push(kv("column_roles", column_roles_json(recipe).to_string()));
+    }
+    meta
+}
+
+/// `{"column": "role", ...}` for every features column
+/// ([`super::rows::ColumnRole`]).
+pub fn column_roles_json(recipe: &Recipe) -> serde_json::Value {
+    let map: serde_json::Map<String, serde_json::Value> = features_column_roles(recipe)
+        .into_iter()
+        .map(|(name, role)| (name, role.as_str().into()))
+        .collect();
+    serde_json::Value::Object(map)
 }

@@ -96,61 +96,130 @@ fn parameter_columns(p: &ScenarioParams) -> Vec<(String, f64)> {
 
 /// The features table layout of `recipe`.
 pub fn features_schema(recipe: &Recipe) -> TableSchema {
+    TableSchema {
+        columns: features_columns(recipe)
+            .into_iter()
+            .map(|(_, c)| c)
+            .collect(),
+    }
+}
+
+/// What a column of the features table is, for a user choosing what to
+/// train on (`rubgen.column_roles` in the footer, docs/dataset.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnRole {
+    /// Names a row: scenario, group, split, window.
+    Identifier,
+    /// A sampled or fixed scenario parameter (speed, geometry, friction, ...).
+    Parameter,
+    /// How the scenario was drawn (balancing stratum and target, the
+    /// pre-simulation screen): no machine has it, and it tells the label.
+    Sampling,
+    /// Ground truth from the simulation's contact state.
+    Label,
+    /// How the signals were measured (sample rate, noise, sensor kind).
+    Setting,
+    /// An indicator computed from the noisy sensor signals, as on a real
+    /// machine: what a classifier should read.
+    Indicator,
+}
+
+impl ColumnRole {
+    /// The role's name in the footer.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ColumnRole::Identifier => "identifier",
+            ColumnRole::Parameter => "parameter",
+            ColumnRole::Sampling => "sampling",
+            ColumnRole::Label => "label",
+            ColumnRole::Setting => "setting",
+            ColumnRole::Indicator => "indicator",
+        }
+    }
+}
+
+/// Each features column's role, in column order.
+pub fn features_column_roles(recipe: &Recipe) -> Vec<(String, ColumnRole)> {
+    features_columns(recipe)
+        .into_iter()
+        .map(|(r, c)| (c.name, r))
+        .collect()
+}
+
+/// The features table's columns, in order, each with its role.
+fn features_columns(recipe: &Recipe) -> Vec<(ColumnRole, ColumnDef)> {
+    use ColumnRole::*;
     let sampler = Sampler::new(recipe);
     let (p, m) = (sampler.sample(0), sampler.measurement(0, 0));
-    let mut c = vec![
-        def("scenario_id", Kind::Int64),
-        def("group_id", Kind::Int64),
-        def("split", dict(&SPLIT_VALUES)),
-        def("window_idx", Kind::Int64),
-        def("attempt", Kind::Int64),
-        def("fs_hz", Kind::Float64),
-        def("speed_hz", Kind::Float64),
-        def("window_start_s", Kind::Float64),
-    ];
-    c.extend(
-        parameter_columns(&p)
-            .into_iter()
-            .map(|(n, _)| def(&n, Kind::Float64)),
-    );
-    c.push(def("model", dict(&MODEL_VALUES)));
-    c.push(def("casing_boundary_condition", dict(&BC_VALUES)));
-    c.push(def("clearance_config", dict(&CLEARANCE_CONFIG_VALUES)));
-    c.push(def("balance_stratum", Kind::Int64));
-    c.push(def("balance_target", dict(&REGIME_VALUES)));
-    c.push(def("linear_orbit_gap_ratio", Kind::Float64));
-    c.push(def("regime", dict(&REGIME_VALUES)));
-    c.push(def("regime_code", Kind::Int64));
-    c.push(def("rub_class", dict(&RUB_CLASS_VALUES)));
-    c.push(def("rub_class_code", Kind::Int64));
-    c.push(def("rub_severity", dict(&RUB_SEVERITY_VALUES)));
-    c.push(def("rub_severity_code", Kind::Int64));
-    c.extend(LABEL_FLOATS.iter().map(|n| def(n, Kind::Float64)));
-    c.push(def("max_nodes_in_contact", Kind::Int64));
-    c.push(def("whirl_direction", dict(&WHIRL_VALUES)));
     let per = periodicity_values();
-    c.push(def("periodicity", Kind::Dict(per)));
-    c.push(def("async_freq_hz", Kind::Float64));
-    c.push(def("async_order", Kind::Float64));
-    c.push(def("async_amp_m", Kind::Float64));
-    c.push(def("async_whirl_direction", dict(&ASYNC_WHIRL_VALUES)));
-    c.push(def("sync_1x_amp_m", Kind::Float64));
-    c.push(def("scenario_regime", dict(&REGIME_VALUES)));
-    c.push(def("steady_state_reached", Kind::Bool));
-    c.extend(
-        m.columns("")
-            .into_iter()
-            .map(|(n, _)| def(&n, Kind::Float64)),
+    let floats = |names: Vec<String>| names.into_iter().map(|n| def(&n, Kind::Float64));
+    let mut c: Vec<(ColumnRole, ColumnDef)> = Vec::new();
+    let mut add = |role: ColumnRole, defs: Vec<ColumnDef>| {
+        c.extend(defs.into_iter().map(|d| (role, d)));
+    };
+    add(
+        Identifier,
+        vec![
+            def("scenario_id", Kind::Int64),
+            def("group_id", Kind::Int64),
+            def("split", dict(&SPLIT_VALUES)),
+            def("window_idx", Kind::Int64),
+            def("attempt", Kind::Int64),
+        ],
     );
-    c.push(def("casing_quantity", dict(&CASING_QUANTITY_VALUES)));
-    c.push(def("angle_reference", dict(&ANGLE_REFERENCE_VALUES)));
-    c.push(def("clipped_samples", Kind::Int64));
-    c.extend(
-        feature_columns(recipe)
-            .into_iter()
-            .map(|n| def(&n, Kind::Float64)),
+    add(Setting, vec![def("fs_hz", Kind::Float64)]);
+    add(Parameter, vec![def("speed_hz", Kind::Float64)]);
+    add(Identifier, vec![def("window_start_s", Kind::Float64)]);
+    let params = parameter_columns(&p).into_iter().map(|(n, _)| n).collect();
+    add(Parameter, floats(params).collect());
+    add(
+        Parameter,
+        vec![
+            def("model", dict(&MODEL_VALUES)),
+            def("casing_boundary_condition", dict(&BC_VALUES)),
+            def("clearance_config", dict(&CLEARANCE_CONFIG_VALUES)),
+        ],
     );
-    TableSchema { columns: c }
+    add(
+        Sampling,
+        vec![
+            def("balance_stratum", Kind::Int64),
+            def("balance_target", dict(&REGIME_VALUES)),
+            def("linear_orbit_gap_ratio", Kind::Float64),
+        ],
+    );
+    let mut labels = vec![
+        def("regime", dict(&REGIME_VALUES)),
+        def("regime_code", Kind::Int64),
+        def("rub_class", dict(&RUB_CLASS_VALUES)),
+        def("rub_class_code", Kind::Int64),
+        def("rub_severity", dict(&RUB_SEVERITY_VALUES)),
+        def("rub_severity_code", Kind::Int64),
+    ];
+    labels.extend(LABEL_FLOATS.iter().map(|n| def(n, Kind::Float64)));
+    labels.extend([
+        def("max_nodes_in_contact", Kind::Int64),
+        def("whirl_direction", dict(&WHIRL_VALUES)),
+        def("periodicity", Kind::Dict(per)),
+        def("async_freq_hz", Kind::Float64),
+        def("async_order", Kind::Float64),
+        def("async_amp_m", Kind::Float64),
+        def("async_whirl_direction", dict(&ASYNC_WHIRL_VALUES)),
+        def("sync_1x_amp_m", Kind::Float64),
+        def("scenario_regime", dict(&REGIME_VALUES)),
+        def("steady_state_reached", Kind::Bool),
+    ]);
+    add(Label, labels);
+    let mut settings: Vec<ColumnDef> =
+        floats(m.columns("").into_iter().map(|(n, _)| n).collect()).collect();
+    settings.extend([
+        def("casing_quantity", dict(&CASING_QUANTITY_VALUES)),
+        def("angle_reference", dict(&ANGLE_REFERENCE_VALUES)),
+        def("clipped_samples", Kind::Int64),
+    ]);
+    add(Setting, settings);
+    add(Indicator, floats(feature_columns(recipe)).collect());
+    c
 }
 
 /// Everything one row is made of.

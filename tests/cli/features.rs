@@ -180,7 +180,11 @@ fn bad_input_exits_with_code_2() {
         ),
         (
             vec![good.display().to_string(), "0".into(), "50".into()],
-            "fs_hz",
+            "must agree",
+        ),
+        (
+            vec![good.display().to_string(), "4000".into(), "50".into()],
+            "its time column",
         ),
     ];
     for (a, needle) in cases {
@@ -242,5 +246,219 @@ fn keyphasor_column_sets_the_phase_reference() {
     // Cubic interpolation at 100 points/rev: phase error ~1e-6 rad.
     assert!((phase - expected).abs() < 1e-3, "{phase} vs {expected}");
     assert!((v["speed_mean_hz"].as_f64().unwrap() - 50.0).abs() < 1e-9);
+    std::fs::remove_dir_all(d).ok();
+}
+
+/// Without `--fs-hz` the time column gives the rate; without a time column
+/// the flag is required.
+#[test]
+fn sample_rate_from_the_time_column() {
+    let d = tmp_dir("rate");
+    let timed = d.join("timed.csv");
+    write_csv(&timed, "t,x,y", 5000);
+    let out = rubgen(&[
+        "features",
+        "--input",
+        timed.to_str().unwrap(),
+        "--speed-hz",
+        "50",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    check_json(&out.stdout);
+    let untimed = d.join("untimed.csv");
+    let text: String = std::iter::once("x,y\n".to_string())
+        .chain(samples().into_iter().map(|(_, x, y)| format!("{x},{y}\n")))
+        .collect();
+    std::fs::write(&untimed, text).unwrap();
+    let out = rubgen(&[
+        "features",
+        "--input",
+        untimed.to_str().unwrap(),
+        "--speed-hz",
+        "50",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--fs-hz is required"), "{err}");
+    // Other channel names.
+    let named = d.join("named.csv");
+    write_csv(&named, "t,probe_h,probe_v", 5000);
+    let out = rubgen(&[
+        "features",
+        "--input",
+        named.to_str().unwrap(),
+        "--x-col",
+        "probe_h",
+        "--y-col",
+        "probe_v",
+        "--speed-hz",
+        "50",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    check_json(&out.stdout);
+    std::fs::remove_dir_all(d).ok();
+}
+
+/// A `simulate --out` file is read as it is: disk probes, sample rate from
+/// its time column, speed from its footer, and the run's analysis window.
+/// The 1X amplitude of y then matches the simulation's own summary (its
+/// largest rotor peak, from an independent spectrum with peak
+/// interpolation) within 1 %: a steady 30 Hz orbit without rub, 30 whole
+/// revolutions in the 1 s window.
+#[test]
+fn simulate_file_gives_the_summary_1x() {
+    let d = tmp_dir("simulate-file");
+    let h = d.join("h30.parquet");
+    let out = rubgen(&[
+        "simulate",
+        "--speed-hz",
+        "30",
+        "--model",
+        "rigid-ring",
+        "--json",
+        "--out",
+        h.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let peak = &summary["rotor_peaks"][0];
+    assert!(
+        (peak["freq_hz"].as_f64().unwrap() - 30.0).abs() < 0.1,
+        "{peak}"
+    );
+    let sim_1x = peak["amp_m"].as_f64().unwrap();
+    let out = rubgen(&["features", "--input", h.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let f: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let y_1x = f["y_amp_1x"].as_f64().unwrap();
+    assert!(
+        (y_1x - sim_1x).abs() <= 0.01 * sim_1x,
+        "features {y_1x} vs simulate {sim_1x}"
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("analysis window"), "{err}");
+    // A speed that disagrees with the file's is refused.
+    let out = rubgen(&[
+        "features",
+        "--input",
+        h.to_str().unwrap(),
+        "--speed-hz",
+        "31",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    std::fs::remove_dir_all(d).ok();
+}
+
+/// A row of a dataset's waveforms table gives back the features table's
+/// indicators of the same window: the same signals (stored as f32), rate,
+/// speed and keyphasor pulses. Tolerance 1e-5 relative: the f32 storage
+/// rounds each sample by at most 6e-8 relative.
+#[test]
+fn waveforms_row_gives_the_dataset_indicators() {
+    use arrow_array::cast::AsArray;
+    use arrow_array::types::{Float64Type, Int64Type};
+    use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+    let d = tmp_dir("waveforms");
+    let out_dir = d.join("w");
+    let recipes =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/generate_small.toml");
+    let out = rubgen(&[
+        "generate",
+        "small",
+        "--recipes",
+        recipes.to_str().unwrap(),
+        "--scenarios",
+        "3",
+        "--waveforms",
+        "--overwrite",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = out_dir.join("features/train-00000-of-00001.parquet");
+    let file = std::fs::File::open(&table).unwrap();
+    let batch = ParquetRecordBatchReaderBuilder::try_new(file)
+        .unwrap()
+        .build()
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap();
+    assert!(batch.num_rows() >= 2);
+    let col = |name: &str| {
+        batch
+            .column_by_name(name)
+            .unwrap()
+            .as_primitive::<Float64Type>()
+            .clone()
+    };
+    let (a1x, b1x) = (col("disk_a_amp_1x_m"), col("disk_b_amp_1x_m"));
+    let window = batch
+        .column_by_name("window_idx")
+        .unwrap()
+        .as_primitive::<Int64Type>()
+        .clone();
+    let waves = out_dir.join("waveforms/train-00000-of-00001.parquet");
+    for row in 0..batch.num_rows().min(3) {
+        let out = rubgen(&[
+            "features",
+            "--input",
+            waves.to_str().unwrap(),
+            "--row",
+            &row.to_string(),
+            "--json",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let f: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for (mine, theirs) in [("x_amp_1x", a1x.value(row)), ("y_amp_1x", b1x.value(row))] {
+            let v = f[mine].as_f64().unwrap();
+            assert!(
+                (v - theirs).abs() <= 1e-5 * theirs.abs(),
+                "row {row} (window {}): {mine} {v} vs table {theirs}",
+                window.value(row)
+            );
+        }
+    }
+    let out = rubgen(&[
+        "features",
+        "--input",
+        waves.to_str().unwrap(),
+        "--row",
+        "999",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--row 999"));
     std::fs::remove_dir_all(d).ok();
 }

@@ -2,7 +2,7 @@
 
 Run by `.ci/run` after `cargo test`:
 
-    RUBGEN_BIN=target/debug/rubgen python -m pytest -q tests/python
+    RUBGEN_BIN=target/release/rubgen python -m pytest -q tests/python
 
 The fixture generates the `fixtures` recipe (rigid ring and flexible casing,
 every noise model) and the test recipe `small` in two shards + finalize.
@@ -23,7 +23,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get(
     "RUBGEN_BIN",
-    str(pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "debug" / "rubgen"),
+    str(pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "rubgen"),
 )
 SPLITS = ("train", "validation", "test")
 REGIMES = ["no_rub", "partial_rub", "full_annular_rub", "rub_dominated"]
@@ -114,6 +114,39 @@ def test_footer_metadata_holds_the_recipe(datasets, name):
         defs = json.loads(md[b"rubgen.feature_definitions"])
         feature_cols = [c for c in pq.read_schema(f).names if c.startswith(("disk_a_", "casing_node"))]
         assert feature_cols and all(c in defs["features"] for c in feature_cols)
+
+
+ROLES = {"identifier", "parameter", "sampling", "label", "setting", "indicator"}
+
+
+@pytest.mark.parametrize("name", ["fixtures", "small"])
+def test_column_roles_cover_every_column(datasets, name):
+    """The footer's `rubgen.column_roles` names the role of every column, so
+    that selecting the indicators leaves out every label and parameter."""
+    for f in feature_files(datasets[name]):
+        md = pq.read_metadata(f).metadata
+        roles = json.loads(md[b"rubgen.column_roles"])
+        names = pq.read_schema(f).names
+        assert list(roles) == names
+        assert set(roles.values()) <= ROLES
+        for label in ("regime", "rub_class", "contact_fraction", "max_penetration_m",
+                      "mean_rub_force_n", "async_freq_hz", "whirl_direction"):
+            assert roles[label] == "label", label
+        assert roles["linear_orbit_gap_ratio"] == "sampling"
+        assert roles["balance_target"] == "sampling"
+        indicators = [c for c, r in roles.items() if r == "indicator"]
+        defs = json.loads(md[b"rubgen.feature_definitions"])["features"]
+        assert indicators and all(c in defs for c in indicators)
+
+
+def test_git_hash_comes_from_the_build(datasets):
+    """Built from a git checkout (as CI builds), the footer names a commit."""
+    head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True, text=True)
+    if head.returncode != 0:
+        pytest.skip("not a git checkout, or git not available")
+    md = pq.read_metadata(feature_files(datasets["fixtures"])[0]).metadata
+    git_hash = md[b"rubgen.git_hash"].decode()
+    assert len(git_hash) == 40 and all(c in "0123456789abcdef" for c in git_hash), git_hash
 
 
 @pytest.mark.parametrize("name", ["fixtures", "small"])
