@@ -7,6 +7,7 @@
 
 mod atomic;
 pub mod checksum;
+pub mod data_checksum;
 pub mod dataset_parquet;
 pub mod history_parquet;
 pub mod parquet_read;
@@ -17,6 +18,7 @@ pub mod table_read;
 
 pub use atomic::{AtomicFile, IoError};
 pub use checksum::{sha256_file, write_text_atomic, write_text_uncommitted};
+pub use data_checksum::data_sha256;
 pub use dataset_parquet::{DatasetWriter, ROW_GROUP_ROWS, read_batches, write_batch};
 pub use history_parquet::write_history;
 pub use parquet_read::{ParquetFile, ParquetReadError};

@@ -18,7 +18,8 @@ use super::slot_pool::run_chunks;
 use super::table::{Row, TableSchema};
 use super::waveforms::waveforms_schema;
 use crate::io::{
-    DatasetWriter, ROW_GROUP_ROWS, read_batches, sha256_file, write_batch, write_text_atomic,
+    DatasetWriter, ROW_GROUP_ROWS, data_sha256, read_batches, sha256_file, write_batch,
+    write_text_atomic,
 };
 use arrow_array::RecordBatch;
 use generators::{Recipe, Split, shard_indices};
@@ -277,10 +278,17 @@ fn write_chunk(
 }
 
 fn entry(layout: &Layout, rel: String, rows: usize) -> Result<FileEntry, PipelineError> {
-    let (sha256, bytes) = sha256_file(&layout.path(&rel))?;
+    let path = layout.path(&rel);
+    let (sha256, bytes) = sha256_file(&path)?;
+    let data_sha256 = if rel.ends_with(".parquet") {
+        data_sha256(&path)?
+    } else {
+        sha256.clone()
+    };
     Ok(FileEntry {
         path: rel,
         sha256,
+        data_sha256,
         bytes,
         rows,
     })

@@ -21,6 +21,13 @@ pub struct FileEntry {
     pub path: String,
     /// Hex SHA-256.
     pub sha256: String,
+    /// Hex SHA-256 of a Parquet file's data alone (column names, types and
+    /// values; not the footer's version and git hash, nor the encoding:
+    /// [`crate::io::data_checksum`]); the file's SHA-256 for other files.
+    /// What a fixture pin compares. Empty in manifests of rubgen versions
+    /// before it.
+    #[serde(default)]
+    pub data_sha256: String,
     /// Size, bytes.
     pub bytes: u64,
     /// Rows.

@@ -21,7 +21,7 @@ use super::waveforms::{WindowSignals, waveform_row};
 use super::window_features::{casing_features, casing_unit, disk_features, reference};
 use crate::solve::rub::{RubError, RubRun, RubScenario, simulate};
 use features::FeatureExtractor;
-use generators::chain::{Motion, record};
+use generators::chain::{Motion, Recorded, record};
 use generators::windows::window_ranges;
 use generators::{
     Balance, Measurement, Model, Recipe, Sampler, ScenarioParams, Split, rejection_target,
@@ -159,6 +159,48 @@ fn run_slot_with(
     sim: Simulator,
 ) -> SlotResult {
     let split = split_of(ctx.recipe, index);
+    let (kept, failures, candidates) = select_candidate(ctx, index, split, sim);
+    let mut result = SlotResult {
+        index,
+        split,
+        rows: Vec::new(),
+        waveform_rows: Vec::new(),
+        failures,
+        regime: None,
+        candidates,
+        target_met: None,
+    };
+    if let Some(c) = kept {
+        let rows = catch_panic("the measurement and feature stage", || {
+            rows_of(ctx, &c, split, ex)
+        })
+        .unwrap_or_else(|reason| Err(Box::new(failure(&c.params, split, PANIC_KIND, reason))));
+        match rows {
+            Ok((rows, waveform_rows)) => {
+                result.waveform_rows = waveform_rows;
+                result.regime = Some(c.run.truth.regime.as_str());
+                result.target_met = c
+                    .params
+                    .balance_target
+                    .as_deref()
+                    .map(|t| t == c.run.truth.regime.as_str());
+                result.rows = rows;
+            }
+            Err(f) => result.failures.push(*f),
+        }
+    }
+    result
+}
+
+/// The candidates of slot `index`, simulated until one is kept: the kept
+/// candidate (None if all failed), the failed ones, and how many were
+/// simulated.
+fn select_candidate(
+    ctx: &RunContext,
+    index: u64,
+    split: Split,
+    sim: Simulator,
+) -> (Option<Candidate>, Vec<Failure>, u32) {
     let attempts = match &ctx.recipe.balance {
         Balance::Rejection { max_attempts, .. } => (*max_attempts).max(1),
         _ => 1,
@@ -208,36 +250,7 @@ fn run_slot_with(
             Err((kind, reason)) => failures.push(failure(&params, split, kind, reason)),
         }
     }
-    let mut result = SlotResult {
-        index,
-        split,
-        rows: Vec::new(),
-        waveform_rows: Vec::new(),
-        failures,
-        regime: None,
-        candidates,
-        target_met: None,
-    };
-    if let Some(c) = kept {
-        let rows = catch_panic("the measurement and feature stage", || {
-            rows_of(ctx, &c, split, ex)
-        })
-        .unwrap_or_else(|reason| Err(Box::new(failure(&c.params, split, PANIC_KIND, reason))));
-        match rows {
-            Ok((rows, waveform_rows)) => {
-                result.waveform_rows = waveform_rows;
-                result.regime = Some(c.run.truth.regime.as_str());
-                result.target_met = c
-                    .params
-                    .balance_target
-                    .as_deref()
-                    .map(|t| t == c.run.truth.regime.as_str());
-                result.rows = rows;
-            }
-            Err(f) => result.failures.push(*f),
-        }
-    }
-    result
+    (kept, failures, candidates)
 }
 
 /// The measurement actually applied: on the flexible casing the solver
@@ -252,12 +265,14 @@ fn recorded_measurement(m: &Measurement, model: Model) -> Measurement {
     m
 }
 
-fn rows_of(
+/// The measurement chain on candidate `c`'s record: the recorded (noisy,
+/// decimated) signals, the measurement applied, and the simulation sample
+/// the record starts at.
+fn recording(
     ctx: &RunContext,
     c: &Candidate,
     split: Split,
-    ex: &mut FeatureExtractor,
-) -> Result<(Vec<Row>, Vec<Row>), Box<Failure>> {
+) -> Result<(Recorded, Measurement, usize), Box<Failure>> {
     let (p, h, e) = (&c.params, &c.run.history, &ctx.extent);
     let needed = e.needed_samples();
     if h.len() < needed {
@@ -279,8 +294,77 @@ fn rows_of(
         disk_y_m: &h.disk_y_m[start..],
         casing_xy_m: &casing_xy,
     };
-    let seed = ctx.recipe.seed;
-    let rec = record(&used, p, seed, e.decimation_factor, &motion);
+    let rec = record(&used, p, ctx.recipe.seed, e.decimation_factor, &motion);
+    Ok((rec, used, start))
+}
+
+/// One scenario of a recipe as a dataset holds it, for tests that need
+/// rub signals with known labels ([`scenario_sample`]).
+#[derive(Debug, Clone)]
+pub struct ScenarioSample {
+    /// The sampled parameters of the kept candidate (SI units).
+    pub params: ScenarioParams,
+    /// Its split.
+    pub split: Split,
+    /// Ground truth over the simulation's analysis window.
+    pub truth: crate::solve::rub::GroundTruth,
+    /// The measurement applied (sensors, noise, sample rate).
+    pub measurement: Measurement,
+    /// The recorded signals: disk probes, casing channels, keyphasor
+    /// pulses, all at `measurement.sample_rate_hz`, noise included.
+    pub signals: Recorded,
+}
+
+/// Scenario `index` of `recipe`, simulated as `rubgen generate` does
+/// (the same candidates, parameters, noise streams and signals), or the
+/// reason its every candidate failed. A pure function of (recipe, index):
+/// the route for another project's test that needs rub signals with known
+/// labels (README, "Fixtures for other projects' tests").
+///
+/// ```
+/// use rubgen::pipeline::built_in_recipes::built_in;
+/// use rubgen::pipeline::run_scenario::scenario_sample;
+///
+/// let recipes = built_in();
+/// let fixtures = recipes.get("fixtures").unwrap();
+/// let s = scenario_sample(fixtures, 0).unwrap();
+/// let fs_hz = s.measurement.sample_rate_hz;
+/// println!(
+///     "{} at {:.1} Hz: {} samples of each disk probe at {fs_hz} Hz",
+///     s.truth.regime.as_str(),
+///     s.params.speed_hz,
+///     s.signals.disk_a_m.len()
+/// );
+/// assert_eq!(s.signals.disk_a_m.len(), s.signals.disk_b_m.len());
+/// // The same (recipe, index) always gives the same signals.
+/// assert_eq!(scenario_sample(fixtures, 0).unwrap().signals.disk_a_m, s.signals.disk_a_m);
+/// ```
+pub fn scenario_sample(recipe: &Recipe, index: u64) -> Result<ScenarioSample, String> {
+    let ctx = RunContext::new(recipe);
+    let split = split_of(recipe, index);
+    let (kept, failures, _) = select_candidate(&ctx, index, split, &simulate);
+    let Some(c) = kept else {
+        let reasons: Vec<String> = failures.iter().map(|f| f.reason.clone()).collect();
+        return Err(format!("every candidate failed: {}", reasons.join("; ")));
+    };
+    let (signals, measurement, _) = recording(&ctx, &c, split).map_err(|f| f.reason.clone())?;
+    Ok(ScenarioSample {
+        truth: c.run.truth.clone(),
+        params: c.params,
+        split,
+        measurement,
+        signals,
+    })
+}
+
+fn rows_of(
+    ctx: &RunContext,
+    c: &Candidate,
+    split: Split,
+    ex: &mut FeatureExtractor,
+) -> Result<(Vec<Row>, Vec<Row>), Box<Failure>> {
+    let (p, h, e) = (&c.params, &c.run.history, &ctx.extent);
+    let (rec, used, start) = recording(ctx, c, split)?;
     let plan = ctx.recipe.output_plan();
     let windows = window_ranges(
         rec.disk_a_m.len(),

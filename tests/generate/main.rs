@@ -13,6 +13,7 @@ mod balance;
 mod common_generate;
 mod defaults_agree;
 mod determinism;
+mod fixture_pins;
 mod noise_floor;
 mod out_dir;
 mod resume;
