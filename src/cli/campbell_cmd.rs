@@ -99,9 +99,12 @@ pub fn run(args: &CampbellArgs) -> anyhow::Result<()> {
     } else {
         print_table(&diagram);
         println!();
-        println!("Forward critical speeds (Hz): {}", list(&critical.forward));
         println!(
-            "Backward critical speeds (Hz): {}",
+            "critical speeds, forward whirl (Hz): {}",
+            list(&critical.forward)
+        );
+        println!(
+            "critical speeds, backward whirl (Hz): {}",
             list(&critical.backward)
         );
     }

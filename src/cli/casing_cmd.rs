@@ -29,9 +29,6 @@ pub struct CasingArgs {
     /// Mesh as AXIALxCIRC elements, e.g. 10x64 (AXIAL 1..=1000, CIRC 8..=4096).
     #[arg(long = "casing-mesh", value_name = "AXIALxCIRC")]
     pub casing_mesh: Option<String>,
-    /// How many distinct casing modes to print.
-    #[arg(long = "casing-modes", value_name = "N", default_value_t = 12)]
-    pub casing_modes: usize,
 }
 
 /// The flag a parameter error belongs to.
@@ -74,11 +71,11 @@ pub fn params_from_args(args: &CasingArgs) -> anyhow::Result<CasingParams> {
 
 /// Print the casing's lowest modes (frequency, m, n) as a table, or as JSON
 /// `{"casing_modes": [{freq_hz, m, n, ...}], "casing": {...}, "mesh": {...}}`.
-pub fn run(args: &CasingArgs, json: bool) -> anyhow::Result<()> {
+pub fn run(args: &CasingArgs, count: usize, json: bool) -> anyhow::Result<()> {
     let p = params_from_args(args)?;
     let model = CasingModel::new(&p).map_err(bad)?;
     let mut modes = model.modes(None)?;
-    modes.truncate(args.casing_modes);
+    modes.truncate(count);
     let mesh = &model.mesh;
     if json {
         let out = json!({
@@ -114,13 +111,13 @@ pub fn run(args: &CasingArgs, json: bool) -> anyhow::Result<()> {
     );
     for (i, md) in modes.iter().enumerate() {
         println!(
-            "{:>4} {:>12.3} {:>3} {:>3} {:>5}  {:?}",
+            "{:>4} {:>12.3} {:>3} {:>3} {:>5}  {}",
             i + 1,
             md.freq_hz,
             md.m,
             md.n,
             md.multiplicity,
-            md.dominant
+            md.dominant.as_str()
         );
     }
     Ok(())

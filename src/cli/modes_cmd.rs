@@ -30,12 +30,15 @@ pub struct ModesArgs {
     casing: bool,
     #[command(flatten)]
     casing_args: CasingArgs,
+    /// With --casing: how many distinct casing modes to print.
+    #[arg(long = "casing-modes", value_name = "N", default_value_t = 12)]
+    casing_modes: usize,
 }
 
 /// Run `rubgen modes`.
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     if args.casing {
-        return casing_cmd::run(&args.casing_args, args.json);
+        return casing_cmd::run(&args.casing_args, args.casing_modes, args.json);
     }
     if !(args.max_speed_hz.is_finite() && args.max_speed_hz > 0.0 && args.max_speed_hz <= 1e5) {
         return Err(BadInput(format!(

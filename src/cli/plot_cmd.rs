@@ -344,14 +344,13 @@ mod tests {
 
     /// Every physics flag of `ScenarioArgs` conflicts with --input (a flag
     /// added there later must be added to the list, or it would be silently
-    /// ignored beside --input); `--casing-modes` only counts printed modes.
+    /// ignored beside --input).
     #[test]
     fn input_refuses_every_physics_flag() {
         let cmd = ScenarioArgs::augment_args(clap::Command::new("plot"));
         let mut ids: Vec<String> = cmd
             .get_arguments()
             .map(|a| a.get_id().to_string())
-            .filter(|id| id != "casing_modes")
             .collect();
         ids.push("speed_hz".into());
         ids.sort();

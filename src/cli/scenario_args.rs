@@ -27,6 +27,14 @@ impl Model {
             Model::RigidRing => "rigid-ring",
         }
     }
+
+    /// The stator in words, for text output.
+    pub fn description(self) -> &'static str {
+        match self {
+            Model::Flexible => "flexible casing",
+            Model::RigidRing => "rigid ring",
+        }
+    }
 }
 
 /// Initial condition.
@@ -217,18 +225,57 @@ impl ScenarioArgs {
         if !damping.is_none() {
             v["rotor_structural_damping"] = serde_json::json!(damping);
         }
+        for_people(&mut v);
         v
+    }
+}
+
+/// Significant digits of the parameters as reported: 12, so that a
+/// derived value reads as the number it stands for (the default clearance
+/// 0.2 − 0.19 m is 0.010000000000000009 in binary, reported 0.01), far
+/// beyond any parameter's meaning.
+const REPORTED_DIGITS: i32 = 12;
+
+/// Rounds every number in `v` to [`REPORTED_DIGITS`] significant digits.
+fn for_people(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Number(n) => {
+            if let Some(x) = n
+                .as_f64()
+                .filter(|x| x.is_finite() && *x != 0.0 && n.is_f64())
+            {
+                let scale = 10f64.powi(REPORTED_DIGITS - 1 - x.abs().log10().floor() as i32);
+                let rounded = (x * scale).round() / scale;
+                if let Some(r) = serde_json::Number::from_f64(rounded) {
+                    *n = r;
+                }
+            }
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(for_people),
+        serde_json::Value::Object(o) => o.values_mut().for_each(for_people),
+        _ => {}
     }
 }
 
 /// A solver error as an anyhow error; input errors are marked for exit 2.
 pub fn rub_error(e: RubError) -> anyhow::Error {
     if e.is_invalid_input() {
-        BadInput(e.to_string()).into()
-    } else {
-        anyhow::Error::new(e)
+        return BadInput(e.to_string()).into();
     }
+    if matches!(e, RubError::CasingBreach { .. }) {
+        return anyhow::anyhow!("{e}\n  {BREACH_ADVICE}");
+    }
+    anyhow::Error::new(e)
 }
+
+/// What to change when a run ends in a casing breach.
+const BREACH_ADVICE: &str = "The disk went out through the casing: a friction-driven \
+backward whirl that runs away, or a violent first impact when the run starts from rest. \
+To keep the run bounded: lower --friction; damp the rotor (--rotor-beta-s 1.2e-3 or \
+--rotor-modal-damping-ratio 0.04 give a first-mode damping ratio near 5 %); start from \
+the linear orbit (--start linear) instead of rest; or, on the rigid ring, whose support \
+has nothing behind it, raise --breach-penetration-m. docs/calibration.md (study 10) \
+shows which of these work at which speed";
 
 /// Refuse an `--out` path that cannot be written (bad input): missing
 /// directory, a directory as target, or a directory that refuses a file.

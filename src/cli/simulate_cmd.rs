@@ -73,9 +73,9 @@ fn async_line(t: &GroundTruth) -> String {
 fn print_summary(s: &RunSummary, args: &SimulateArgs) {
     let t = &s.truth;
     println!(
-        "rub simulation at {} Hz ({} stator)",
+        "rub simulation at {} Hz ({})",
         args.speed_hz,
-        args.scenario.model.label()
+        args.scenario.model.description()
     );
     println!("  regime                 {}", t.regime.as_str());
     println!(

@@ -154,11 +154,11 @@ fn print_json(
 
 fn print_table(sweep: &SweepRun, args: &SweepArgs, files: &SweepFiles) {
     println!(
-        "sweep {}-{} Hz step {} Hz ({} stator): {} speeds, {} failed, {:.1} s wall",
+        "sweep {}-{} Hz step {} Hz ({}): {} speeds, {} failed, {:.1} s wall",
         args.from_hz,
         args.to_hz,
         args.step_hz,
-        args.scenario.model.label(),
+        args.scenario.model.description(),
         sweep.speeds.len(),
         sweep.failed(),
         sweep.wall_s

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 /// The family name the pictures use.
 pub const FAMILY: &str = "sans-serif";
 
-static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+pub(super) static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// Register the embedded font (once per process; later calls are free).
 pub fn ensure_registered() -> Result<(), PlotError> {

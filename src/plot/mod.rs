@@ -48,6 +48,7 @@ pub mod forces;
 pub mod full_spectrum;
 pub mod orbit;
 pub mod peak_labels;
+mod png_text;
 pub mod polar;
 mod render;
 pub mod run_data;

@@ -59,7 +59,7 @@ impl Figure for Orbit<'_> {
             circle_points(centre, clearance),
             RED.stroke_width(2),
         ))?;
-        chart.draw_series(LineSeries::new(orbit, BLUE.stroke_width(1)))?;
+        chart.draw_series(LineSeries::new(orbit.iter().copied(), BLUE.stroke_width(1)))?;
         let cross = (0.5 * m.tick) as i32;
         chart.draw_series([Cross::new((0.0, 0.0), cross, BLACK.stroke_width(2))])?;
         let eccentric = run.eccentricity_m() > 0.0;
@@ -93,6 +93,29 @@ impl Figure for Orbit<'_> {
                 RED,
                 format!("casing centre ({:.1} mm off)", 1e3 * run.eccentricity_m()),
             ));
+        }
+        // An orbit through the circle is the stator giving way, not the
+        // disk going through it: say by how much, and what gives.
+        let beyond = orbit
+            .iter()
+            .map(|p| (p.0 - centre[0]).hypot(p.1 - centre[1]) - clearance)
+            .fold(0.0f64, f64::max);
+        if beyond > 0.0 {
+            let penetration = range
+                .clone()
+                .map(|i| mm(h.penetration_m[i]))
+                .fold(0.0f64, f64::max);
+            entries.push(PanelEntry::Text(format!(
+                "orbit {beyond:.2} mm past the circle"
+            )));
+            if run.model == "rigid-ring" {
+                entries.push(PanelEntry::Text("(the ring's support deflects)".into()));
+            } else {
+                entries.push(PanelEntry::Text("(casing deflection, and".into()));
+                entries.push(PanelEntry::Text(format!(
+                    "{penetration:.2} mm contact penetration)"
+                )));
+            }
         }
         panel(&side, &m, &entries)
     }

@@ -2,6 +2,7 @@
 //! (written under a temporary name and renamed when complete, so a failed
 //! plot leaves nothing behind).
 
+use super::png_text::GlyphBitmap;
 use super::{PlotError, font};
 use crate::io::{AtomicFile, IoError};
 use plotters::coord::Shift;
@@ -97,7 +98,12 @@ pub fn render<F: Figure>(figure: &F, format: Format, size: Size) -> Result<Vec<u
         Format::Png => {
             let mut rgb = vec![0u8; 3 * size.width as usize * size.height as usize];
             {
-                let root = BitMapBackend::with_buffer(&mut rgb, dims).into_drawing_area();
+                let bitmap = BitMapBackend::with_buffer(&mut rgb, dims);
+                let root = GlyphBitmap::new(bitmap)
+                    .ok_or_else(|| {
+                        PlotError::Draw("the embedded DejaVu Sans font could not be parsed".into())
+                    })?
+                    .into_drawing_area();
                 root.fill(&WHITE)?;
                 figure.draw(&root)?;
                 root.present()?;

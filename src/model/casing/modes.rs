@@ -14,6 +14,17 @@ pub enum Component {
     Axial,
 }
 
+impl Component {
+    /// The name, as in JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Component::Radial => "radial",
+            Component::Tangential => "tangential",
+            Component::Axial => "axial",
+        }
+    }
+}
+
 /// One distinct casing mode.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct CasingMode {
