@@ -91,7 +91,7 @@ fn time_column_rate(signals: &Signals, path: &std::path::Path) -> Result<Option<
         .windows(2)
         .map(|w| ((w[1] - w[0]) - dt).abs())
         .fold(0.0f64, f64::max);
-    if !(dt > 0.0) || worst > UNIFORM_STEP * dt {
+    if dt.is_nan() || dt <= 0.0 || worst > UNIFORM_STEP * dt {
         return Err(bad(format!(
             "{}: the time column is not uniformly sampled (mean step {dt:e} s, a step differs by {worst:e} s; allowed: {} %)",
             path.display(),

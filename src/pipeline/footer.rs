@@ -34,17 +34,18 @@ pub fn footer(
         kv("feature_definitions", definitions_json(recipe).to_string()),
     ];
     if table == "features" {
-        meta.push(kv("column_roles", column_roles_json(recipe).to_string()));
+        meta.push(kv("column_roles", column_roles_json(recipe)));
     }
     meta
 }
 
 /// `{"column": "role", ...}` for every features column
-/// ([`super::rows::ColumnRole`]).
-pub fn column_roles_json(recipe: &Recipe) -> serde_json::Value {
-    let map: serde_json::Map<String, serde_json::Value> = features_column_roles(recipe)
+/// ([`super::rows::ColumnRole`]), in table order (written out by hand:
+/// serde_json's map would sort the keys).
+pub fn column_roles_json(recipe: &Recipe) -> String {
+    let entries: Vec<String> = features_column_roles(recipe)
         .into_iter()
-        .map(|(name, role)| (name, role.as_str().into()))
+        .map(|(name, role)| format!("{}:\"{}\"", serde_json::Value::from(name), role.as_str()))
         .collect();
-    serde_json::Value::Object(map)
+    format!("{{{}}}", entries.join(","))
 }
