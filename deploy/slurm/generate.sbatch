@@ -9,7 +9,8 @@
 #
 # Settings (environment, all optional):
 #   RECIPE   recipe name                  (default: train-10k)
-#   RECIPES  recipe file                  (default: datasets.toml)
+#   RECIPES  a recipe file laid over the built-in recipes (default: none,
+#            the recipes built into the binary)
 #   OUT      dataset directory, shared by every task (default: datasets/$RECIPE)
 #   RUBGEN   the binary                   (default: target/release/rubgen)
 #   SHARDS   number of shards N           (default: the array size, tasks 0..N-1)
@@ -32,7 +33,7 @@
 set -euo pipefail
 
 RECIPE=${RECIPE:-train-10k}
-RECIPES=${RECIPES:-datasets.toml}
+RECIPES=${RECIPES:-}
 OUT=${OUT:-datasets/$RECIPE}
 RUBGEN=${RUBGEN:-target/release/rubgen}
 STEP=${STEP:-generate}
@@ -42,7 +43,9 @@ case "$STEP" in
     K=${SLURM_ARRAY_TASK_ID:?run as an array job (sbatch --array=0-N-1)}
     N=${SHARDS:-${SLURM_ARRAY_TASK_COUNT:-$(( ${SLURM_ARRAY_TASK_MAX:?} + 1 ))}}
     echo "rubgen: recipe $RECIPE, shard $K/$N, ${SLURM_CPUS_PER_TASK:-1} threads, into $OUT"
-    "$RUBGEN" generate "$RECIPE" --recipes "$RECIPES" --out "$OUT" \
+    extra=()
+    if [ -n "$RECIPES" ]; then extra=(--recipes "$RECIPES"); fi
+    "$RUBGEN" generate "$RECIPE" ${extra[@]+"${extra[@]}"} --out "$OUT" \
       --shard "$K/$N" --threads "${SLURM_CPUS_PER_TASK:-1}" --resume
     ;;
   finalize)

@@ -9,7 +9,7 @@
 //! friction force by ε²/(2v²) < 2e-7 relative whenever the contact slides;
 //! near rolling it acts as a stiff viscous tangential law (stick is
 //! approximated by creep at ≈ ε). The test suite checks that halving ε does
-//! not move the results.
+//! not move the results (`tests/rub/friction_regularisation.rs`).
 
 use serde::{Deserialize, Serialize};
 
