@@ -77,7 +77,29 @@ fn cell(h: &mut Sha256, a: &ArrayRef, i: usize) -> Result<(), String> {
 
 fn list(h: &mut Sha256, values: &ArrayRef) -> Result<(), String> {
     h.update((values.len() as u64).to_le_bytes());
+    // A waveform cell holds hundreds of floats: the same bytes as one
+    // `cell` each (tag 1, then the value), hashed in one update.
+    if values.null_count() == 0 {
+        if let Some(v) = values.as_primitive_opt::<Float32Type>() {
+            h.update(tagged(v.values().iter().map(|x| x.to_le_bytes())));
+            return Ok(());
+        }
+        if let Some(v) = values.as_primitive_opt::<Float64Type>() {
+            h.update(tagged(v.values().iter().map(|x| x.to_le_bytes())));
+            return Ok(());
+        }
+    }
     (0..values.len()).try_for_each(|j| cell(h, values, j))
+}
+
+/// Each value's bytes after the "present" tag, concatenated.
+fn tagged<const N: usize>(values: impl ExactSizeIterator<Item = [u8; N]>) -> Vec<u8> {
+    let mut buf = Vec::with_capacity(values.len() * (N + 1));
+    for b in values {
+        buf.push(1u8);
+        buf.extend_from_slice(&b);
+    }
+    buf
 }
 
 #[cfg(test)]

@@ -18,6 +18,16 @@ fn rubgen(args: &[&str]) -> std::process::Output {
         .expect("run rubgen")
 }
 
+/// The run succeeded (its stderr in the message if not).
+fn assert_success(out: &std::process::Output) {
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 const FS: f64 = 5000.0;
 const SPEED: f64 = 50.0;
 
@@ -74,12 +84,7 @@ fn csv_to_json_and_table() {
         "50",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     check_json(&out.stdout);
     let out = rubgen(&[
         "features",
@@ -128,12 +133,7 @@ fn parquet_input() {
         "50",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     check_json(&out.stdout);
     std::fs::remove_dir_all(d).ok();
 }
@@ -234,12 +234,7 @@ fn keyphasor_column_sets_the_phase_reference() {
         "kp",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let expected = 2.0 * PI * 50.0 * 39.5 / 5000.0;
     let phase = v["x_phase_1x_rad"].as_f64().unwrap();
@@ -264,12 +259,7 @@ fn sample_rate_from_the_time_column() {
         "50",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     check_json(&out.stdout);
     let untimed = d.join("untimed.csv");
     let text: String = std::iter::once("x,y\n".to_string())
@@ -301,12 +291,7 @@ fn sample_rate_from_the_time_column() {
         "50",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     check_json(&out.stdout);
     std::fs::remove_dir_all(d).ok();
 }
@@ -331,12 +316,7 @@ fn simulate_file_gives_the_summary_1x() {
         "--out",
         h.to_str().unwrap(),
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let peak = &summary["rotor_peaks"][0];
     assert!(
@@ -345,12 +325,7 @@ fn simulate_file_gives_the_summary_1x() {
     );
     let sim_1x = peak["amp_m"].as_f64().unwrap();
     let out = rubgen(&["features", "--input", h.to_str().unwrap(), "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let f: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let y_1x = f["y_amp_1x"].as_f64().unwrap();
     assert!(
@@ -396,12 +371,7 @@ fn waveforms_row_gives_the_dataset_indicators() {
         "--out",
         out_dir.to_str().unwrap(),
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let table = out_dir.join("features/train-00000-of-00001.parquet");
     let file = std::fs::File::open(&table).unwrap();
     let batch = ParquetRecordBatchReaderBuilder::try_new(file)
@@ -435,12 +405,7 @@ fn waveforms_row_gives_the_dataset_indicators() {
             &row.to_string(),
             "--json",
         ]);
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        assert_success(&out);
         let f: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         for (mine, theirs) in [("x_amp_1x", a1x.value(row)), ("y_amp_1x", b1x.value(row))] {
             let v = f[mine].as_f64().unwrap();

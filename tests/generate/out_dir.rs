@@ -30,6 +30,15 @@ fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     out
 }
 
+/// `rubgen ARGS` run in directory `dir`.
+fn rubgen_in(dir: &Path, args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rubgen"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("rubgen runs")
+}
+
 /// `rubgen generate small --scenarios 4 --out OUT` with `extra`.
 fn generate(out: &Path, extra: &[&str]) -> std::process::Output {
     let recipes = small_recipes();
@@ -138,11 +147,7 @@ fn files_that_are_not_rubgens_are_kept_by_overwrite() {
 #[test]
 fn built_in_recipes_work_from_any_directory() {
     let dir = scratch("built-in-recipes");
-    let list = std::process::Command::new(env!("CARGO_BIN_EXE_rubgen"))
-        .arg("list")
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let list = rubgen_in(&dir, &["list"]);
     let text = String::from_utf8_lossy(&list.stdout);
     assert!(
         list.status.success(),
@@ -157,11 +162,7 @@ fn built_in_recipes_work_from_any_directory() {
     let own = dir.join("mine.toml");
     let small = std::fs::read_to_string(small_recipes()).unwrap();
     std::fs::write(&own, small.replace("[recipes.small", "[recipes.fixtures")).unwrap();
-    let list = std::process::Command::new(env!("CARGO_BIN_EXE_rubgen"))
-        .args(["list", "--recipes", "mine.toml"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let list = rubgen_in(&dir, &["list", "--recipes", "mine.toml"]);
     let text = String::from_utf8_lossy(&list.stdout);
     let fixtures = text
         .lines()
@@ -175,19 +176,11 @@ fn built_in_recipes_work_from_any_directory() {
     assert!(quick.contains("built-in"), "{text}");
     // A misspelt name is refused with a suggestion; a missing file says
     // where it was looked for.
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_rubgen"))
-        .args(["generate", "quickstrat", "--out", "q"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let o = rubgen_in(&dir, &["generate", "quickstrat", "--out", "q"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2));
     assert!(err.contains("did you mean `quickstart`"), "{err}");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_rubgen"))
-        .args(["list", "--recipes", "absent.toml"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let o = rubgen_in(&dir, &["list", "--recipes", "absent.toml"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2));
     let looked = dir.join("absent.toml");
