@@ -79,10 +79,10 @@
 //! let ring = Stator::RigidRing(RigidRing {
 //!     stiffness_n_per_m: 1e8,
 //!     clearance_m: 0.010,
-//!     friction: Friction::coulomb(0.02),
+//!     friction: Friction::coulomb(0.1),
 //!     geometry: ClearanceGeometry::concentric(),
 //! });
-//! let scenario = RubScenario::builder(Rotor::paper_default(), ring, 30.0)
+//! let scenario = RubScenario::builder(Rotor::default_machine(), ring, 30.0)
 //!     .unbalance_kgm(0.1)
 //!     .integration(Integration::up_to(2.0))
 //!     .build();

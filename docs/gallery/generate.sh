@@ -20,13 +20,14 @@ cargo build --release --locked --quiet
 rubgen=target/release/rubgen
 start=$SECONDS
 
-# Every paper case starts from rest and runs at most 4 s (the steady-state
-# detector usually stops it earlier; the two eccentric cases of V10 that are
-# reproduced need 8 and 6 s to settle, the rigid ring's whirl of V11 about
-# 20 s): a start from rest follows the
-# rubbing branch above the first critical speed (docs/calibration.md,
-# finding 5).
-common=(--start rest)
+# Every paper case runs on the defaults (the default machine, mu = 0.1, the
+# auto start) for at most 4 s, unless its line says otherwise. Two cases
+# keep the settings under which the earlier defaults reproduced a row (the
+# paper's rotor without shaft damping, mu = 0.02, from rest: the V10 rows
+# of calibration study 8), and the rigid ring of V11 runs with its breach
+# bound raised. The eccentric 90 Hz row breaches on the defaults (whirl
+# 22.5 mm at 0.29 s), so it has no picture.
+earlier=(--friction 0.02 --rotor-beta-s 0 --start rest)
 
 # name and flags of each case (paper sections 3.2, 3.4, 3.5).
 cases=(
@@ -37,12 +38,10 @@ cases=(
   "eccentric-55     --speed-hz 55 --eccentricity-m 0.005 --duration-s 4"
   "eccentric-65     --speed-hz 65 --eccentricity-m 0.005 --duration-s 4"
   "eccentric-75     --speed-hz 75 --eccentricity-m 0.005 --duration-s 4"
-  "eccentric-90     --speed-hz 90 --eccentricity-m 0.005 --duration-s 4"
-  "eccentric-55-period-3 --speed-hz 55 --eccentricity-m 0.005 --contact-stiffness-n-per-m 3.5e6 --unbalance-kgm 0.15 --duration-s 8"
-  "eccentric-75-synchronous --speed-hz 75 --eccentricity-m 0.005 --unbalance-kgm 0.2 --duration-s 6"
+  "eccentric-55-period-3 --speed-hz 55 --eccentricity-m 0.005 --contact-stiffness-n-per-m 3.5e6 --unbalance-kgm 0.15 --duration-s 8 ${earlier[*]}"
+  "eccentric-75-synchronous --speed-hz 75 --eccentricity-m 0.005 --unbalance-kgm 0.2 --duration-s 6 ${earlier[*]}"
   "rigid-ring-70    --speed-hz 70 --model rigid-ring --ring-stiffness-n-per-m 1e8 --duration-s 4"
-  "rigid-ring-70-v11 --speed-hz 70 --model rigid-ring --breach-penetration-m 0.05 --duration-s 30"
-  "candidate-70     --speed-hz 70 --friction 0.1 --rotor-beta-s 1.2e-3 --duration-s 4"
+  "rigid-ring-70-v11 --speed-hz 70 --model rigid-ring --breach-penetration-m 0.1 --duration-s 10"
 )
 
 # Start "$@" in the background, first waiting for the oldest job while
@@ -64,7 +63,7 @@ finish() {
 simulate() {
   local name=$1
   shift
-  "$rubgen" simulate "$@" "${common[@]}" --out "$work/$name.parquet" >"$work/$name.txt"
+  "$rubgen" simulate "$@" --out "$work/$name.parquet" >"$work/$name.txt"
 }
 
 for c in "${cases[@]}"; do
@@ -72,7 +71,7 @@ for c in "${cases[@]}"; do
   limited simulate $c
 done
 finish
-"$rubgen" sweep --from-hz 20 --to-hz 110 --step-hz 2.5 "${common[@]}" --duration-s 4 \
+"$rubgen" sweep --from-hz 20 --to-hz 110 --step-hz 2.5 --duration-s 4 \
   --threads "$jobs_max" --out "$work/sweep.parquet" >"$work/sweep.txt"
 # The same range as a run-down from the contact-free orbit at 110 Hz (auto
 # start), each speed from the end of the one above: the other branch.
@@ -95,7 +94,7 @@ plot forces --input "$work/concentric-47.parquet" --out "$out/concentric-47-forc
 plot polar --input "$work/concentric-70.parquet" --out "$out/concentric-70-polar.png"
 plot polar --input "$work/concentric-100.parquet" --out "$out/concentric-100-polar.png"
 plot full-spectrum --input "$work/eccentric-65.parquet" --out "$out/eccentric-65-full-spectrum.png"
-for name in concentric-70 concentric-80 concentric-100 candidate-70; do
+for name in concentric-70 concentric-80 concentric-100; do
   plot full-spectrum --input "$work/$name.parquet" --out "$out/$name-full-spectrum.png"
 done
 plot spectrum --db --input "$work/concentric-70.parquet" --out "$out/concentric-70-rotor-spectrum-db.png"

@@ -23,11 +23,11 @@ pub const SPEED_HZ: f64 = 70.0;
 pub const UNBALANCE_KGM: f64 = 0.25;
 /// Angular position of the unbalance at t = 0, rad (choice).
 pub const UNBALANCE_PHASE_RAD: f64 = 0.0;
-/// Coulomb friction coefficient. The paper's μ = 0.1 (given for its rigid
-/// ring) ends in dry-whip backward whirl on the default rotor at most speeds
-/// (docs/calibration.md); the solver's provisional default is 0.02, and this
-/// equals it (checked by the root test `tests/generate/defaults_agree.rs`).
-pub const FRICTION_COEFFICIENT: f64 = 0.02;
+/// Coulomb friction coefficient: the paper's μ = 0.1 (its rigid-ring
+/// section). Bounded on the default machine thanks to its shaft damping
+/// ([`ROTOR_BETA_S`]); equal to the solver's default (checked by the root
+/// test `tests/generate/defaults_agree.rs`).
+pub const FRICTION_COEFFICIENT: f64 = 0.1;
 /// Contact stiffness per ring node (and the rigid ring's support
 /// stiffness), N/m: the paper's k = 1e7 N/m.
 pub const CONTACT_STIFFNESS_N_PER_M: f64 = 1e7;
@@ -45,11 +45,16 @@ pub const BEARING_STIFFNESS_N_PER_M: f64 = 1e7;
 /// Bearing damping, N·s/m: paper Table 1.
 pub const BEARING_DAMPING_NS_PER_M: f64 = 1000.0;
 /// Rayleigh structural damping of the shaft, mass-proportional α, 1/s:
-/// none, the paper's machine (Table 1 lists the bearings' damping only).
+/// none (the default machine's damping is stiffness-proportional only,
+/// [`ROTOR_BETA_S`]).
 pub const ROTOR_ALPHA_PER_S: f64 = 0.0;
 /// Rayleigh structural damping of the shaft, stiffness-proportional β, s:
-/// none (as [`ROTOR_ALPHA_PER_S`]).
-pub const ROTOR_BETA_S: f64 = 0.0;
+/// the default machine's 1.2e-3 s (not in the paper, whose Table 1 lists the
+/// bearings' damping only): with μ = 0.1 the whirl-balance law then puts the
+/// friction-driven backward whirl at the paper's ≈ 80 Hz (ζ₁ ≈ 5.4 %; the
+/// root crate's `model::rotor::default_rotor::DEFAULT_MACHINE_BETA_S`,
+/// checked equal by `tests/generate/defaults_agree.rs`).
+pub const ROTOR_BETA_S: f64 = 1.2e-3;
 /// Largest accepted α, 1/s (the root crate's
 /// `model::rotor::structural_damping::MAX_ALPHA_PER_S`; checked equal by
 /// `tests/generate/defaults_agree.rs`).

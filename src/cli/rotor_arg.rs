@@ -9,8 +9,9 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, clap::Args)]
 pub struct RotorArg {
     /// Rotor description (TOML: elements, disks, bearings, optional material
-    /// and supports; see the README). Default: the paper's overhung rotor
-    /// with its equivalent disk (README, "The default rotor").
+    /// and supports; see the README). Default: the default machine, the
+    /// paper's overhung rotor with its equivalent disk and the shaft damping
+    /// β = 1.2e-3 s (README, "The default rotor").
     #[arg(long, value_name = "FILE.toml")]
     pub rotor: Option<PathBuf>,
     /// Rayleigh structural damping of the shaft, mass-proportional α, 1/s
@@ -35,7 +36,7 @@ impl RotorArg {
     /// Load and validate the rotor; errors are bad input (exit code 2).
     pub fn load(&self) -> anyhow::Result<Rotor> {
         let mut rotor = match &self.rotor {
-            None => Rotor::paper_default(),
+            None => Rotor::default_machine(),
             Some(path) => Rotor::from_toml_file(path).map_err(|e| BadInput(e.to_string()))?,
         };
         if self.rotor_alpha_per_s.is_none()
@@ -57,7 +58,10 @@ impl RotorArg {
     /// A short label of the rotor's origin for reports.
     pub fn label(&self) -> String {
         match &self.rotor {
-            None => "default (paper Table 1 with the equivalent disk of the README)".into(),
+            None => {
+                "default machine (paper Table 1, the README's equivalent disk, shaft β = 1.2e-3 s)"
+                    .into()
+            }
             Some(p) => p.display().to_string(),
         }
     }

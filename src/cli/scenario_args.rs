@@ -271,9 +271,10 @@ pub fn rub_error(e: RubError) -> anyhow::Error {
 /// What to change when a run ends in a casing breach.
 const BREACH_ADVICE: &str = "The disk went out through the casing: a friction-driven \
 backward whirl that runs away, or a violent first impact when the run starts from rest. \
-To keep the run bounded: lower --friction; damp the rotor (--rotor-beta-s 1.2e-3 or \
---rotor-modal-damping-ratio 0.04 give a first-mode damping ratio near 5 %); start from \
-the linear orbit (--start linear) instead of rest; or, on the rigid ring, whose support \
+To keep the run bounded: lower --friction; damp the rotor more (the default machine's \
+--rotor-beta-s 1.2e-3 gives a first-mode damping ratio of 5.4 %; the whirl stays bounded \
+roughly while friction / damping ratio stays below 2); lower the unbalance; start from \
+the linear orbit (--start auto or linear) instead of rest; or, on the rigid ring, whose support \
 has nothing behind it, raise --breach-penetration-m. docs/calibration.md (study 10) \
 shows which of these work at which speed";
 

@@ -150,21 +150,24 @@ mod tests {
     }
 
     /// The recipe's `[rotor]` structural-damping keys reach the solver's
-    /// rotor, and a recipe without them keeps the paper's machine (none).
+    /// rotor, and a recipe without them gets the default machine's.
     #[test]
     fn recipe_structural_damping_reaches_the_rotor() {
         let with = first_rotor(
-            "[recipes.r]\ndescription = \"t\"\nscenarios = 1\nseed = 1\n[recipes.r.rotor]\nrotor_alpha_per_s = 2.0\nrotor_beta_s = 1.2e-3\n",
+            "[recipes.r]\ndescription = \"t\"\nscenarios = 1\nseed = 1\n[recipes.r.rotor]\nrotor_alpha_per_s = 2.0\nrotor_beta_s = 3e-3\n",
         );
         assert_eq!(
             with.structural_damping,
             StructuralDamping {
                 alpha_per_s: 2.0,
-                beta_s: 1.2e-3,
+                beta_s: 3e-3,
                 modal_ratio: 0.0
             }
         );
         let without = first_rotor("[recipes.r]\ndescription = \"t\"\nscenarios = 1\nseed = 1\n");
-        assert!(without.structural_damping.is_none());
+        assert_eq!(
+            without.structural_damping,
+            Rotor::default_machine().structural_damping
+        );
     }
 }

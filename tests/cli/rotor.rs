@@ -29,10 +29,12 @@ fn numbers(v: &serde_json::Value) -> Vec<f64> {
 
 /// `modes --json` carries the documented keys; the forward critical speeds
 /// are the paper's 48.1 and 151.9 Hz within 0.5 % (same reference as
-/// tests/rotor/default_modes.rs), ascending.
+/// tests/rotor/default_modes.rs), ascending. The paper's rotor: the default
+/// machine without its shaft damping (`--rotor-beta-s 0`), since the paper
+/// reports the criticals of its rotor on bearings.
 #[test]
 fn modes_json_contract() {
-    let v = json(&["modes", "--json"]);
+    let v = json(&["modes", "--json", "--rotor-beta-s", "0"]);
     let forward = numbers(&v["critical_speeds_hz"]["forward"]);
     let backward = numbers(&v["critical_speeds_hz"]["backward"]);
     assert!(forward.windows(2).all(|w| w[0] < w[1]) && backward.windows(2).all(|w| w[0] < w[1]));
@@ -51,7 +53,7 @@ fn rotor_file_swaps_in() {
         env!("CARGO_MANIFEST_DIR"),
         "/examples/rotors/paper_default.toml"
     );
-    let a = json(&["modes", "--json"]);
+    let a = json(&["modes", "--json", "--rotor-beta-s", "0"]);
     let b = json(&["modes", "--json", "--rotor", path]);
     assert_eq!(a["critical_speeds_hz"], b["critical_speeds_hz"]);
 }
@@ -151,16 +153,25 @@ fn help_is_complete() {
     }
 }
 
-/// `--rotor-beta-s` adds the shaft's Rayleigh damping: `modes` reports a
+/// `--rotor-beta-s` sets the shaft's Rayleigh damping: `modes` reports a
 /// higher damping ratio for the first standstill mode than the bearings'
-/// alone; an out-of-range value is bad input (exit 2) naming the key.
+/// alone (`--rotor-beta-s 0`, the paper's rotor), and the default machine's
+/// β = 1.2e-3 s more still; an out-of-range value is bad input (exit 2)
+/// naming the key.
 #[test]
 fn structural_damping_flags() {
-    let plain = json(&["modes", "--json"]);
+    let plain = json(&["modes", "--json", "--rotor-beta-s", "0"]);
+    let machine = json(&["modes", "--json"]);
     let damped = json(&["modes", "--json", "--rotor-beta-s", "1e-4"]);
     let z0 = numbers(&plain["standstill_damping_ratio"]);
     let z1 = numbers(&damped["standstill_damping_ratio"]);
     assert!(z1[0] > z0[0], "{z1:?} vs {z0:?}");
+    let zm = numbers(&machine["standstill_damping_ratio"]);
+    assert!(zm[0] > z1[0], "{zm:?} vs {z1:?}");
+    assert_eq!(
+        machine["rotor"]["structural_damping"]["beta_s"].as_f64(),
+        Some(1.2e-3)
+    );
     assert_eq!(
         damped["rotor"]["structural_damping"]["beta_s"].as_f64(),
         Some(1e-4)

@@ -130,7 +130,8 @@ fn sweep_records_points_summary_and_failures() {
         f64s(&points, "disk_y_m"),
         f64s(&points, "radius_m"),
     );
-    let rotor = Rotor::paper_default();
+    // The default machine, which the sweep runs on.
+    let rotor = Rotor::default_machine();
     let u = Unbalance {
         node: 0,
         magnitude_kgm: 0.25,
@@ -352,6 +353,10 @@ fn continuation_sweeps_follow_one_branch_up_and_down() {
             "10",
             "--continuation",
             direction,
+            "--friction",
+            "0.02",
+            "--rotor-beta-s",
+            "0",
             "--out",
             out.to_str().unwrap(),
             "--json",
@@ -377,6 +382,9 @@ fn continuation_sweeps_follow_one_branch_up_and_down() {
         assert_eq!(v["speeds"][i]["status"], "ok", "{}", v["speeds"][i]);
         v["speeds"][i]["summary"][name].as_f64().unwrap()
     };
+    // The paper's rotor (bearing damping only) with μ = 0.02: the state this
+    // hysteresis was measured on (on the default machine with μ = 0.1 the
+    // run-up past 76 Hz runs away, docs/calibration.md, study 10).
     let rotor = Rotor::paper_default();
     let u = Unbalance {
         node: 0,

@@ -11,12 +11,18 @@ mod generate;
 #[allow(unused_imports)] // each test file uses some of them
 pub use generate::{rubgen, rubgen_ok, scratch};
 
-/// The physics of the small rub case: the default rotor at 30 Hz (below
-/// its 48 Hz critical speed) on the rigid ring with a 3 mm clearance, 2 s.
-/// Its linear orbit (3.8 mm) exceeds the clearance, so the disk rubs in
-/// bounded full annular contact; the rigid ring runs in a fraction of a
-/// second even in the dev profile.
-pub const SMALL_RUN: [&str; 9] = [
+/// The physics of the small rub case: the paper's rotor on its bearings
+/// alone (`--rotor-beta-s 0`) with μ = 0.02, at 30 Hz (below its 48 Hz
+/// critical speed) on the rigid ring with a 3 mm clearance, 2 s. Its linear
+/// orbit (3.8 mm) exceeds the clearance, so the disk rubs in bounded full
+/// annular contact; the rigid ring runs in a fraction of a second. The
+/// machine is fixed here, not left to the defaults, so that the pictures'
+/// checks (series sizes, labels) do not move with a recalibration.
+pub const SMALL_RUN: [&str; 13] = [
+    "--rotor-beta-s",
+    "0",
+    "--friction",
+    "0.02",
     "--model",
     "rigid-ring",
     "--speed-hz",
@@ -29,7 +35,11 @@ pub const SMALL_RUN: [&str; 9] = [
 ];
 
 /// A small sweep of the same case: 25 (no rub), 30, 35 Hz (rub).
-pub const SMALL_SWEEP: [&str; 13] = [
+pub const SMALL_SWEEP: [&str; 17] = [
+    "--rotor-beta-s",
+    "0",
+    "--friction",
+    "0.02",
     "--model",
     "rigid-ring",
     "--clearance-m",

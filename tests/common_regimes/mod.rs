@@ -36,7 +36,7 @@ pub fn largest_asynchronous(peaks: &[SpectralPeak], speed_hz: f64) -> SpectralPe
         .expect("a non-synchronous peak")
 }
 
-/// The default flexible-casing scenario at `speed_hz` (default rotor,
+/// The default flexible-casing scenario at `speed_hz` (default machine,
 /// 10 x 64 shell, the rub defaults of `src/solve/rub/defaults.rs`) with the
 /// clearance `geometry`, a 4 s bound and the breach bound at the 10 mm
 /// clearance.
@@ -47,7 +47,7 @@ pub fn flexible(speed_hz: f64, geometry: ClearanceGeometry, start: Start) -> Rub
         geometry,
     );
     RubScenario::builder(
-        Rotor::paper_default(),
+        Rotor::default_machine(),
         Stator::FlexibleCasing(casing),
         speed_hz,
     )

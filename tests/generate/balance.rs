@@ -39,7 +39,7 @@ fn screened_slots_simulate_only_draws_inside_their_severity_band() {
     for t in ["no_rub", "partial_rub"] {
         assert!(rows.iter().any(|r| r[target] == t), "no {t} slot kept");
     }
-    let rotor = Rotor::paper_default();
+    let rotor = Rotor::default_machine();
     let disk = rotor.disks[0].node;
     for row in &rows {
         let r = float(&row[rho]);

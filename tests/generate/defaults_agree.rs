@@ -37,9 +37,11 @@ fn scenario_defaults_agree() {
     );
     assert_eq!(g::BEARING_DAMPING_NS_PER_M, rotor::BEARING_DAMPING_NS_PER_M);
     use rubgen::model::rotor::structural_damping as sd;
-    let paper = rubgen::model::rotor::Rotor::paper_default().structural_damping;
-    assert_eq!(g::ROTOR_ALPHA_PER_S, paper.alpha_per_s);
-    assert_eq!(g::ROTOR_BETA_S, paper.beta_s);
+    let machine = rubgen::model::rotor::Rotor::default_machine().structural_damping;
+    assert_eq!(g::ROTOR_ALPHA_PER_S, machine.alpha_per_s);
+    assert_eq!(g::ROTOR_BETA_S, machine.beta_s);
+    assert_eq!(g::ROTOR_BETA_S, rotor::DEFAULT_MACHINE_BETA_S);
+    assert_eq!(machine.modal_ratio, 0.0);
     assert_eq!(g::MAX_ROTOR_ALPHA_PER_S, sd::MAX_ALPHA_PER_S);
     assert_eq!(g::MAX_ROTOR_BETA_S, sd::MAX_BETA_S);
     let casing = CasingParams::default();

@@ -23,13 +23,13 @@ fn recipe(model: &str) -> generators::Recipe {
 /// validates, and its analysis window holds the record and both filter
 /// margins.
 #[test]
-fn default_parameters_give_the_paper_machine() {
+fn default_parameters_give_the_default_machine() {
     let r = recipe("flexible");
     let extent = SimExtent::of(&r.output_plan());
     let p = Sampler::new(&r).sample(0);
     let sc = rub_scenario(&p, &r, &extent);
     sc.validate().unwrap();
-    assert_eq!(sc.rotor, Rotor::paper_default());
+    assert_eq!(sc.rotor, Rotor::default_machine());
     let Stator::FlexibleCasing(c) = &sc.stator else {
         panic!("flexible expected")
     };

@@ -187,13 +187,22 @@ fn forces_compare_rub_and_unbalance_force() {
 #[test]
 fn polar_draws_one_colour_per_revolution_on_a_polar_grid() {
     let run = &inputs().run;
+    // The small case is steady, so its revolutions overlap and each later
+    // one hides the one before: one revolution shows the curve's size (a
+    // circle of ≈ 3.15 mm on the 3–3.2 mm scale), three their colours.
+    let one = PolarAmplitude {
+        run,
+        revolutions: Some(1),
+    };
+    let png = render(&one, Format::Png, SIZE).unwrap();
+    check_png(&png, SIZE.width, SIZE.height, &[BLUE], 200);
     check(
         &PolarAmplitude {
             run,
             revolutions: Some(3),
         },
         &[BLUE, ORANGE],
-        200,
+        20,
         &["90°", "180°", " mm", "revolution 3"],
     );
 }

@@ -21,6 +21,15 @@ use rubgen::solve::rub::{
     simulate_from,
 };
 
+/// Friction of these cases: μ = 0.02, a bounded synchronous rub on the
+/// paper's rotor (the hand-over is what is tested, not the defaults).
+const FRICTION: f64 = 0.02;
+
+/// The paper's rotor at `speed_hz` for exactly `duration_s`, from the
+/// default start. At 70 Hz that start ramps the unbalance up over its first
+/// 0.3 s (`AUTO_START_RAMP_S`), so every split below falls after the ramp:
+/// a run continued from an end inside the ramp runs under the full
+/// unbalance, and so departs from the long run by design.
 fn scenario(stator: Stator, speed_hz: f64, duration_s: f64) -> RubScenario {
     RubScenario::builder(Rotor::paper_default(), stator, speed_hz)
         .unbalance_phase_rad(0.3)
@@ -41,7 +50,7 @@ fn rigid_ring() -> Stator {
     Stator::RigidRing(RigidRing {
         stiffness_n_per_m: 1e8,
         clearance_m: defaults::CLEARANCE_M,
-        friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
+        friction: Friction::coulomb(FRICTION),
         geometry: ClearanceGeometry::concentric(),
     })
 }
@@ -49,7 +58,7 @@ fn rigid_ring() -> Stator {
 fn flexible_casing() -> Stator {
     Stator::FlexibleCasing(FlexibleCasing::with_defaults(
         CasingParams::default(),
-        defaults::FRICTION_COEFFICIENT,
+        FRICTION,
         ClearanceGeometry::concentric(),
     ))
 }
@@ -88,14 +97,14 @@ fn split_run_gap(stator: Stator, first_s: f64, second_s: f64) -> (f64, f64) {
 
 #[test]
 fn a_continued_rigid_ring_run_is_the_rest_of_the_long_run() {
-    let (gap, rub) = split_run_gap(rigid_ring(), 0.3, 0.2);
+    let (gap, rub) = split_run_gap(rigid_ring(), 0.4, 0.2);
     assert!(rub > 1e3, "the runs rub ({rub} N peak)");
     assert!(gap <= 1e-9, "continued run departs by {gap} m");
 }
 
 #[test]
 fn a_continued_flexible_casing_run_is_the_rest_of_the_long_run() {
-    let (gap, rub) = split_run_gap(flexible_casing(), 0.15, 0.1);
+    let (gap, rub) = split_run_gap(flexible_casing(), 0.35, 0.1);
     assert!(rub > 1e3, "the runs rub ({rub} N peak)");
     assert!(gap <= 1e-9, "continued run departs by {gap} m");
 }

@@ -1,9 +1,14 @@
 //! V10 (docs/validation.md): the paper's eccentric rows (Liu, Lu & Feng
 //! 2026, section 3.4: the casing centre offset by 5 mm, gaps of 15 mm and
-//! 5 mm), each asserted on the part the model reproduces. Default rotor,
-//! default flexible casing (10 x 64 shell), μ = 0.02, offset along +x,
-//! start from rest; the contact stiffness per node k_c and the unbalance U
-//! are given per row.
+//! 5 mm), each asserted on the part the model reproduces. The paper's
+//! rotor on its bearings alone (the default machine without its shaft
+//! damping), default flexible casing (10 x 64 shell), μ = 0.02, offset
+//! along +x, start from rest; the contact stiffness per node k_c and the
+//! unbalance U are given per row. These are the settings of calibration
+//! study 8, which found the rows below; on the defaults (μ = 0.1, shaft
+//! damping β = 1.2e-3 s) the 65 Hz row is the one reproduced (an 83 Hz
+//! backward component dominant, study 10) and the 55 and 75 Hz rows are
+//! not.
 //!
 //! | speed | paper | here |
 //! |---|---|---|
@@ -24,9 +29,14 @@
 use crate::common_regimes;
 
 use common_regimes::{amplitude_near, is_synchronous, set_contact_stiffness, summary};
-use rubgen::contact::ClearanceGeometry;
+use rubgen::contact::{ClearanceGeometry, Friction};
 use rubgen::pipeline::{RunSummary, SpectralPeak};
-use rubgen::solve::rub::{Periodicity, Regime, RubScenario, Start, WhirlDirection, defaults};
+use rubgen::solve::rub::{
+    Periodicity, Regime, RubScenario, Start, Stator, WhirlDirection, defaults,
+};
+
+/// Friction of study 8's eccentric scan.
+const STUDY_8_FRICTION: f64 = 0.02;
 
 /// The paper's offset: 15 mm and 5 mm gaps around a 10 mm mean clearance.
 const ECCENTRICITY_M: f64 = 0.005;
@@ -40,6 +50,10 @@ fn scenario(
 ) -> RubScenario {
     let mut s = common_regimes::flexible(speed_hz, geometry, Start::Rest);
     set_contact_stiffness(&mut s, contact_stiffness_n_per_m);
+    s.rotor.structural_damping = Default::default();
+    if let Stator::FlexibleCasing(c) = &mut s.stator {
+        c.friction = Friction::coulomb(STUDY_8_FRICTION);
+    }
     s.unbalance_kgm = unbalance_kgm;
     s.integration.max_duration_s = duration_s;
     s

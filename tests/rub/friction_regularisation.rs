@@ -19,10 +19,14 @@ use rubgen::model::rotor::Rotor;
 use rubgen::solve::rub::{FlexibleCasing, Integration, RubScenario, Stator, defaults, simulate};
 
 const TOLERANCE: f64 = 1e-6;
+/// μ = 0.02: the bounded, steady full rub of the paper's rotor at 47 Hz (a
+/// steady state compares to 1e-6; the defaults' μ = 0.1 on the default
+/// machine gives an intermittent, quasi-periodic rub there, which does not).
+const FRICTION: f64 = 0.02;
 
 fn friction(eps: f64) -> Friction {
     Friction {
-        coefficient: defaults::FRICTION_COEFFICIENT,
+        coefficient: FRICTION,
         regularisation_m_per_s: eps,
     }
 }

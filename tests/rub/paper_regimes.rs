@@ -1,39 +1,35 @@
-//! V9 and V11 (README, "Validation"): the rows of the paper's concentric
-//! regime sequence (Liu, Lu & Feng 2026, section 3.2) that the model
-//! reproduces, each asserted on the part it reproduces, and the rigid-ring
-//! comparison of section 3.5 (last test). Default rotor, default flexible
-//! casing (10 x 64 shell), the provisional rub defaults (k_c = 1e7 N/m,
-//! μ = 0.02, 0.25 kg·m; `src/solve/rub/defaults.rs`).
+//! V9 and V11 (docs/validation.md): the rows of the paper's concentric
+//! regime sequence (Liu, Lu & Feng 2026, section 3.2) and its rigid-ring
+//! comparison (section 3.5), on the defaults: the default machine (the
+//! paper's rotor with shaft damping β = 1.2e-3 s, ζ₁ = 5.4 %), the default
+//! flexible casing (10 x 64 shell), k_c = 1e7 N/m, the paper's μ = 0.1,
+//! 0.25 kg·m, the default start (`Start::Auto`). Each row is asserted on the
+//! part it reproduces; the rows the physics cannot give are asserted on
+//! what it gives instead, with the reason (docs/calibration.md, study 10).
 //!
 //! | speed | paper | here |
 //! |---|---|---|
 //! | 30 Hz (0.62 of the 48.1 Hz first critical) | no rub well below the critical speed | asserted: no contact, 1X only |
-//! | 47 Hz | weak continuous rub, 1X-dominated rotor, casing 2X–4X above 1X (Fig. 9) | asserted whole |
-//! | 70 Hz | intermittent rub, asynchronous 78.7 Hz (Fig. 10) | not with the defaults (continuous contact, 1X + weak 160 Hz); with a contact 10× softer and the breach bound raised, asserted: intermittent, 82.5 Hz |
-//! | 80 Hz | continuous contact, orbit close to the clearance circle (Fig. 11); rub force comparable to unbalance, off-synchronous 82.4 Hz | contact and orbit asserted; rub force 2.4× unbalance, no 82.4 Hz component |
-//! | 100 Hz | rub force above the unbalance force (Fig. 12), dominant peak 80.7 Hz below 1X | force ratio asserted; our rotor stays 1X-dominated |
-//! | V11: rigid ring, 70 Hz | non-synchronous whirl (section 3.5, Fig. 27) | with μ = 0.02 (not the paper's 0.1) and the breach bound raised, asserted: 81.0 Hz at 60 % of 1X |
+//! | 47 Hz | weak continuous rub, 1X-dominated rotor, casing 2X–4X above 1X (Fig. 9) | asserted: light rub, 1X-dominated, casing 2X–4X above 1X; the contact is intermittent (0.57), not continuous |
+//! | 70 Hz | intermittent rub, asynchronous 78.7 Hz above 1X (Fig. 10) | asserted whole: intermittent, 81 Hz backward, twice 1X, casing sidebands |
+//! | 80 Hz | continuous contact, 1X and an off-synchronous 82.4 Hz (Fig. 11) | not reproduced: the linear orbit (9.4 mm) clears the 10 mm gap, no contact; asserted: the contact-free orbit |
+//! | 100 Hz | rub force above the unbalance force, dominant 80.7 Hz (Fig. 12) | not reproduced: linear orbit 7.7 mm, no contact; asserted as at 80 Hz |
+//! | V11: rigid ring, 70 Hz | non-synchronous whirl (section 3.5, Fig. 27) | asserted: 77.6 Hz backward beside 1X, with the breach bound raised (the 1e7 N/m ring gives way by 27 mm) |
 //!
-//! At 80 and 100 Hz the linear orbit (9.3 and 7.6 mm) clears the 10 mm gap
-//! and a rubbing branch coexists with the contact-free one
-//! (docs/calibration.md, finding 5): the paper's figures are on the rubbing
-//! branch, which a start from rest reaches, and so does a run-up (`sweep
-//! --continuation up`, the same 13.4 mm and force ratios 2.44 and 3.00;
-//! calibration study 7, `tests/cli/sweep.rs`). Their spectra are not
-//! reproduced on 75 run-ups over contact stiffness, friction and unbalance
-//! either (study 9, finding 11: where the 76–83 Hz component appears at
-//! 80 Hz it whirls backward and displaces 1X). What the model gives on the
-//! rows it does not reproduce is in docs/calibration.md, not asserted
-//! here; V10, the eccentric rows, is in
-//! `tests/rub/eccentric_regimes.rs`.
+//! Why 80 and 100 Hz give no rub: far above the first critical speed the
+//! orbit tends to U/m, and the paper's figures must sit on a rubbing branch
+//! that coexists with the contact-free one. On the default machine that
+//! branch is not bounded there: a start from rest or a run-up past 76 Hz
+//! ends in a friction-driven backward whirl that runs away (study 10).
+//! V10, the eccentric rows, is in `tests/rub/eccentric_regimes.rs`.
 
 use crate::common_regimes;
 
-use common_regimes::{amplitude_near, largest_asynchronous, set_contact_stiffness, summary};
+use common_regimes::{amplitude_near, summary};
 use rubgen::contact::{ClearanceGeometry, Friction, RigidRing};
 use rubgen::model::rotor::Rotor;
 use rubgen::solve::rub::{
-    Integration, Regime, RubScenario, Start, Stator, WhirlDirection, defaults,
+    Integration, Regime, RotorPlant, RubScenario, Start, Stator, WhirlDirection, defaults,
 };
 
 /// The default concentric flexible-casing scenario at `speed_hz`.
@@ -59,51 +55,65 @@ fn v9_30_hz_no_rub_well_below_the_critical_speed() {
     );
 }
 
-/// Paper section 3.2.3 (Figure 11): at 80 Hz "the system enters a
-/// continuous-contact regime", the orbit close to the clearance circle and
-/// the rub force comparable to the unbalance force. Ours, on the rubbing
-/// branch: contact in every sample of the window and the orbit just beyond
-/// the clearance circle (within 5 mm of it: the casing gives way). Not
-/// reproduced, so not asserted: the off-synchronous 82.4 Hz component of
-/// the rotor spectrum (ours is 1X with harmonics below 0.1 %), and our rub
-/// force is 2.4 times the unbalance force, more than "comparable".
+/// Paper sections 3.2.3 and 3.2.4 (Figures 11 and 12): continuous contact
+/// at 80 Hz and strong rub at 100 Hz. Not reproduced on the default
+/// machine: there the linear unbalance orbit (V5's harmonic solution) stays
+/// inside the 10 mm gap, 9.4 mm at 80 Hz and 7.7 mm at 100 Hz, and the
+/// default start, which begins on it, never touches the casing. Asserted:
+/// no contact, and the orbit is the linear one (within 0.5 %: the window's
+/// sampling of a circular orbit), so nothing but the gap decides the row.
 #[test]
-fn v9_80_hz_continuous_contact() {
-    let s = summary(&concentric(80.0, Start::Rest));
-    let t = &s.truth;
-    assert_eq!(t.contact_fraction, 1.0, "{t:?}");
-    assert!(
-        t.mean_whirl_radius_m > 0.010 && t.mean_whirl_radius_m < 0.015,
-        "{t:?}"
-    );
+fn v9_80_and_100_hz_the_linear_orbit_clears_the_gap() {
+    for speed_hz in [80.0, 100.0] {
+        let scenario = concentric(speed_hz, Start::Auto);
+        let s = summary(&scenario);
+        let t = &s.truth;
+        assert_eq!(t.regime, Regime::NoRub, "{speed_hz} Hz: {t:?}");
+        assert_eq!(t.contact_fraction, 0.0, "{speed_hz} Hz: {t:?}");
+        let linear = linear_orbit_radius_m(&scenario);
+        assert!(linear < defaults::CLEARANCE_M, "{speed_hz} Hz: {linear}");
+        assert!(
+            (t.max_whirl_radius_m / linear - 1.0).abs() < 5e-3,
+            "{speed_hz} Hz: {} vs linear {linear}",
+            t.max_whirl_radius_m
+        );
+    }
 }
 
-/// Paper section 3.2.4 (Figure 12): at 100 Hz "the rubbing force becomes
-/// larger than the unbalance force", a strong-rubbing regime. Ours, on the
-/// rubbing branch: rub-dominated, continuous, forward. Not reproduced: the
-/// paper's dominant rotor component at 80.7 Hz below 1X (ours stays
-/// 1X-dominated; docs/calibration.md, finding 3).
-#[test]
-fn v9_100_hz_rub_force_above_the_unbalance_force() {
-    let s = summary(&concentric(100.0, Start::Rest));
-    let t = &s.truth;
-    assert_eq!(t.regime, Regime::RubDominated, "{t:?}");
-    assert!(t.rub_to_unbalance_force_ratio > 1.0, "{t:?}");
-    assert_eq!(t.contact_fraction, 1.0, "{t:?}");
-    assert_eq!(t.whirl_direction, WhirlDirection::Forward);
+/// Largest disk radius of the linear (contact-free) unbalance response.
+fn linear_orbit_radius_m(scenario: &RubScenario) -> f64 {
+    let plant = RotorPlant::new(
+        &scenario.rotor,
+        scenario.disk_node,
+        scenario.speed_hz,
+        scenario.unbalance_kgm,
+        scenario.unbalance_phase_rad,
+        scenario.integration.dt_s,
+    )
+    .unwrap();
+    let period_s = 1.0 / scenario.speed_hz;
+    (0..256)
+        .map(|k| {
+            let y = plant.linear_disk(k as f64 * period_s / 256.0);
+            y[0].hypot(y[1])
+        })
+        .fold(0.0, f64::max)
 }
 
+/// Paper section 3.2.1 (Figure 9): at 47 Hz a weak rub, the rotor nearly
+/// sinusoidal (1X), the casing's response richer: 2X, 3X and 4X above its
+/// 1X. Ours: a light rub (the mean rub force below the unbalance force),
+/// 1X-dominated, every other rotor component below 15 % of 1X (the largest
+/// is a weak backward whirl near 100 Hz, 11 %), casing 2X–4X above 1X. One
+/// departure, stated: the contact is intermittent (fraction ≈ 0.57), where
+/// the paper describes it as continuous.
 #[test]
-fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
+fn v9_47_hz_light_rub_with_casing_harmonics() {
     let speed_hz = 47.0;
     let s = summary(&concentric(speed_hz, Start::Auto));
     let t = &s.truth;
-    // Continuous contact, unbalance still dominant (paper: "much smaller";
-    // ours is below 1, which is all the regime definition needs).
-    assert_eq!(t.regime, Regime::FullAnnularRub, "{t:?}");
-    assert_eq!(t.whirl_direction, WhirlDirection::Forward);
-    // Rotor: 1X dominant, and every other component below 5 % of it
-    // ("nearly sinusoidal").
+    assert!(t.contact_fraction > 0.0, "{t:?}");
+    assert!(t.rub_to_unbalance_force_ratio < 1.0, "{t:?}");
     let rotor_1x = amplitude_near(&s.rotor_peaks, speed_hz);
     assert!(
         (s.rotor_peaks[0].freq_hz - speed_hz).abs() < 0.5,
@@ -111,14 +121,13 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
         s.rotor_peaks
     );
     assert!(
-        s.rotor_peaks[1..].iter().all(|p| p.amp_m < 0.05 * rotor_1x),
+        s.rotor_peaks[1..].iter().all(|p| p.amp_m < 0.15 * rotor_1x),
         "{:?}",
         s.rotor_peaks
     );
-    // Casing: 2X, 3X and 4X all present and each above the casing's 1X. The
-    // peaks are the 8 largest significant ones; a 1X missing from them is
-    // smaller than all 8 (or insignificant), so reading it as 0 keeps the
-    // comparison right.
+    // The peaks are the 8 largest significant ones; a 1X missing from them
+    // is smaller than all 8 (or insignificant), so reading it as 0 keeps
+    // the comparison right.
     let casing_1x = amplitude_near(&s.casing_peaks, speed_hz);
     for k in 2..=4 {
         let a = amplitude_near(&s.casing_peaks, k as f64 * speed_hz);
@@ -133,74 +142,50 @@ fn v9_47_hz_weak_full_annular_rub_with_casing_harmonics() {
 /// Paper section 3.2.2 (Figure 10): at 70 Hz the rub turns intermittent —
 /// "the rotor repeatedly contacts and separates from the stator" — with an
 /// asynchronous rotor component at 78.7 Hz above 1X, and a stator spectrum
-/// with 1X, 2X and sidebands around them. Not with the default contact
-/// (1e7 N/m per node: continuous contact, docs/calibration.md finding 2).
-/// With k_c = 1e6 N/m, the softer contact docs/calibration.md points to (the
-/// first mode stiffened by the contact near 80 Hz), and the breach bound
-/// raised to 50 mm, the run from rest settles within 6 s into forward
-/// quasi-periodic whirl: contact fraction 0.81, 2.2 impacts per revolution,
-/// 82.5 Hz at 71 % of 1X (2X + f_a = 222.5 Hz beside it), and casing
-/// components at f_a − 1X = 12.5 Hz and 2X − f_a = 57.5 Hz around 1X and
-/// 2X. The price, stated: the rim penetrates the nodes' contact springs by
-/// 22 mm, twice the clearance, which no real casing allows (the paper gives
-/// no k_c for its flexible casing), and the same contact overshoots at 80
-/// and 90 Hz (study 5).
+/// with sidebands. Ours, with the defaults: contact fraction ≈ 0.45, about
+/// two impacts per revolution, an 81.2 Hz component of 9.1 mm against 1X's
+/// 4.6 mm, whirling backward (the friction-driven whirl of the
+/// whirl-balance law: f_a/f₁ − f₁/f_a = 2ζ₁/μ gives 80 Hz for ζ₁ = 5.4 %,
+/// μ = 0.1), and casing components at f_a − 1X and 2X − f_a. The band
+/// 76–83 Hz is the spread of the paper's asynchronous peaks (78.7–82.4 Hz)
+/// widened by the 1 Hz spectral resolution of its plots.
 #[test]
-fn v9_70_hz_intermittent_rub_with_a_soft_contact() {
+fn v9_70_hz_intermittent_rub_with_a_backward_asynchronous_component() {
     let speed_hz = 70.0;
-    let mut scenario = concentric(speed_hz, Start::Rest);
-    set_contact_stiffness(&mut scenario, 1e6);
-    scenario.breach_penetration_m = 0.05;
-    // Quasi-periodic: the steady-state test never passes, so the run goes
-    // to the end; the state has settled by 6 s (85.9 Hz at 4 s, 82.6 Hz at
-    // 6 s, 82.5 Hz at 10 and 15 s).
-    scenario.integration.max_duration_s = 8.0;
-    let s = summary(&scenario);
+    let s = summary(&concentric(speed_hz, Start::Auto));
     let t = &s.truth;
     assert!(
-        t.contact_fraction > 0.5 && t.contact_fraction < 0.95,
+        t.contact_fraction > 0.2 && t.contact_fraction < 0.8,
         "{t:?}"
     );
     assert!(t.impacts_per_rev >= 1.0, "{t:?}");
-    assert_eq!(t.whirl_direction, WhirlDirection::Forward, "{t:?}");
-    let (rotor_1x, f_a) = (
-        amplitude_near(&s.rotor_peaks, speed_hz),
-        largest_asynchronous(&s.rotor_peaks, speed_hz),
-    );
-    assert!(f_a.amp_m >= 0.3 * rotor_1x, "{:?}", s.rotor_peaks);
-    assert!((76.0..=83.0).contains(&f_a.freq_hz), "{:?}", s.rotor_peaks);
-    // Casing: 1X, 2X and a sideband k·1X ± f_a among its peaks.
+    let f_a = &t.async_component;
+    let freq_hz = f_a.freq_hz.expect("an asynchronous component");
+    assert!((76.0..=83.0).contains(&freq_hz), "{f_a:?}");
+    assert_eq!(f_a.direction, Some(WhirlDirection::Backward), "{f_a:?}");
+    assert!(f_a.amp_m > f_a.sync_amp_m, "{f_a:?}");
     let casing_has = |f: f64| amplitude_near(&s.casing_peaks, f) > 0.0;
+    let sidebands = [freq_hz - speed_hz, 2.0 * speed_hz - freq_hz];
     assert!(
-        casing_has(speed_hz) && casing_has(2.0 * speed_hz),
-        "{:?}",
-        s.casing_peaks
-    );
-    let sideband = [f_a.freq_hz - speed_hz, 2.0 * speed_hz - f_a.freq_hz];
-    assert!(
-        sideband.iter().any(|&f| casing_has(f)),
+        sidebands.iter().all(|&f| casing_has(f)),
         "{:?}",
         s.casing_peaks
     );
 }
 
 /// V11, paper section 3.5 (Figure 27): the rigid ring (massless, on an
-/// elastic support of 1e7 N/m, r0 = 10 mm) at 70 Hz "exhibit[s]
+/// elastic support of 1e7 N/m, r0 = 10 mm, μ = 0.1) at 70 Hz "exhibit[s]
 /// non-synchronous whirl trajectories and corresponding harmonic frequency
-/// components". Ours, with the paper's ring and the default rotor,
-/// unbalance and μ = 0.02, settles after about 20 s into a forward
-/// quasi-periodic whirl: 1X plus a self-excited component at 81.0 Hz of
-/// 60 % of 1X (in the 76–83 Hz band of the paper's asynchronous peaks,
-/// the first mode stiffened by the contact, docs/calibration.md) and its
-/// combination 2X + f_a; the disk leaves and meets the ring about twice
-/// per revolution (contact fraction 0.94). Both starts reach the same
-/// state (docs/calibration.md, finding 6).
+/// components". Ours, on the default machine: 1X plus a backward component
+/// at 77.6 Hz of about the same size (18.8 and 18.0 mm) and the
+/// combinations 2X + f_a, 3X + f_a; contact fraction ≈ 0.82.
 ///
-/// Two departures from the paper, both stated: μ = 0.1 (the paper's)
-/// whips into diverging backward whirl, as does any μ ≥ 0.03, while
-/// μ = 0.01 stays synchronous; and the orbit reaches 39 mm, deflecting the
-/// ring's support by 29 mm, so the breach bound (by default the clearance)
-/// is raised to 50 mm — the paper's ring is a spring with nothing behind it.
+/// The departure, stated: the ring gives way by up to 27 mm, so the breach
+/// bound (by default the clearance) is raised to 100 mm. A backward whirl
+/// at f_a pressing on a support of stiffness k settles at the radius
+/// r = k·r0 / (k − m(ω_a² − ω₁²)) (docs/design.md, section 3): for
+/// k = 1e7 N/m, m ≈ 38.5 kg and f_a ≈ 78 Hz that is ≈ 23 mm, more than
+/// twice the gap — the paper's ring is a spring with nothing behind it.
 #[test]
 fn v11_rigid_ring_70_hz_non_synchronous_whirl() {
     let ring = Stator::RigidRing(RigidRing {
@@ -209,34 +194,19 @@ fn v11_rigid_ring_70_hz_non_synchronous_whirl() {
         friction: Friction::coulomb(defaults::FRICTION_COEFFICIENT),
         geometry: ClearanceGeometry::concentric(),
     });
-    let scenario = RubScenario::builder(Rotor::paper_default(), ring, 70.0)
-        .integration(Integration {
-            // The self-excited component grows for about 20 s (3.2 mm at
-            // 3 s, 9.4 mm at 12 s, 14.5 mm from 24 s on); a quasi-periodic
-            // run never meets the steady-state test, so it runs to the end.
-            max_duration_s: 30.0,
-            start: Start::Rest,
-            ..Integration::default()
-        })
-        .breach_penetration_m(0.05)
+    let scenario = RubScenario::builder(Rotor::default_machine(), ring, 70.0)
+        .integration(Integration::up_to(10.0))
+        .breach_penetration_m(0.1)
         .build();
     let s = summary(&scenario);
     let t = &s.truth;
-    let speed_hz = scenario.speed_hz;
-    let rotor_1x = amplitude_near(&s.rotor_peaks, speed_hz);
-    let asynchronous = largest_asynchronous(&s.rotor_peaks, speed_hz);
-    // Non-synchronous whirl: a component off every harmonic, of at least a
-    // tenth of 1X, in the paper's 76–83 Hz band.
-    assert!(asynchronous.amp_m >= 0.1 * rotor_1x, "{:?}", s.rotor_peaks);
-    assert!(
-        (76.0..=83.0).contains(&asynchronous.freq_hz),
-        "{:?}",
-        s.rotor_peaks
-    );
-    // Rubbing, not clear of the ring, and not in continuous contact.
+    let f_a = &t.async_component;
+    let freq_hz = f_a.freq_hz.expect("an asynchronous component");
+    assert!((76.0..=83.0).contains(&freq_hz), "{f_a:?}");
+    assert_eq!(f_a.direction, Some(WhirlDirection::Backward), "{f_a:?}");
+    assert!(f_a.amp_m >= 0.5 * f_a.sync_amp_m, "{f_a:?}");
     assert!(
         t.contact_fraction > 0.5 && t.contact_fraction < 1.0,
         "{t:?}"
     );
-    assert_eq!(t.whirl_direction, WhirlDirection::Forward, "{t:?}");
 }

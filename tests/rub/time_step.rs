@@ -188,3 +188,36 @@ fn v8_concentric_rigid_ring() {
     });
     check("rigid ring", |dt| rigid_ring_case(100.0, 0.35, 1e7, dt));
 }
+
+/// V8 on the defaults' 70 Hz row (V9: the default machine, μ = 0.1, the
+/// `auto` start, 4 s): intermittent contact with an 81 Hz backward whirl,
+/// quasi-periodic, so the steady-state detector never fires and both runs
+/// analyse the same last 30 revolutions of the 4 s. Compared: the forward
+/// 1X radius and the frequency of the largest asynchronous component, both
+/// from the full spectrum of the disk motion (the ground truth's
+/// `sync_1x_amp_m` and `async_freq_hz`). Measured 2026-12-21: 1X
+/// 4.618 → 4.626 mm (1.7e-3), f_a 81.24 → 81.27 Hz.
+#[test]
+fn v8_default_70_hz_row() {
+    let case = |dt_s: f64| {
+        let mut s =
+            crate::common_regimes::flexible(70.0, ClearanceGeometry::concentric(), Start::Auto);
+        s.integration.dt_s = dt_s;
+        simulate(&s).unwrap().truth
+    };
+    let dt = defaults_dt();
+    let (coarse, fine) = (case(dt), case(0.5 * dt));
+    let (a, b) = (&coarse.async_component, &fine.async_component);
+    let change = (b.sync_amp_m - a.sync_amp_m).abs() / b.sync_amp_m;
+    let (fa, fb) = (a.freq_hz.unwrap(), b.freq_hz.unwrap());
+    eprintln!(
+        "V8 default 70 Hz row: 1X {:.6e} -> {:.6e} m ({change:.2e}); f_a {fa:.3} -> {fb:.3} Hz",
+        a.sync_amp_m, b.sync_amp_m
+    );
+    assert!(change < MAX_1X_CHANGE, "1X moved {change}");
+    assert!(
+        (fb - fa).abs() < MAX_ASYNC_SHIFT_HZ,
+        "f_a moved {fa} -> {fb}"
+    );
+    assert_eq!(a.direction, b.direction);
+}

@@ -45,8 +45,27 @@ pub const BEARING_STIFFNESS_N_PER_M: f64 = 1e7;
 pub const BEARING_DAMPING_NS_PER_M: f64 = 1000.0;
 /// Node of the disk in the default rotor.
 pub const DISK_NODE: usize = 0;
+/// Stiffness-proportional (Rayleigh β) damping of the default machine's
+/// shaft, s. Not in the paper: its rotor damping matrix came from commercial
+/// FE software and Table 1 lists only the bearings' damping. Chosen from the
+/// whirl-balance law f_a/f₁ − f₁/f_a = 2ζ₁/μ (docs/design.md, section 3):
+/// with the paper's μ = 0.1 its ≈ 80 Hz asynchronous component needs
+/// ζ₁ ≈ 5.5 %; β = 1.2e-3 s gives ζ₁ = 5.4 % (bearings 1.1 %, shaft 4.3 %)
+/// and damps the 160–210 Hz backward mode that otherwise lets higher-speed
+/// rub run away (docs/calibration.md, study 10).
+pub const DEFAULT_MACHINE_BETA_S: f64 = 1.2e-3;
 
 impl Rotor {
+    /// The default machine of every command and recipe: the paper's rotor
+    /// ([`Rotor::paper_default`]) with the shaft damping
+    /// [`DEFAULT_MACHINE_BETA_S`], so that the paper's μ = 0.1 gives its
+    /// bounded ≈ 80 Hz backward whirl instead of a dry-whip runaway.
+    pub fn default_machine() -> Rotor {
+        let mut rotor = Rotor::paper_default();
+        rotor.structural_damping.beta_s = DEFAULT_MACHINE_BETA_S;
+        rotor
+    }
+
     /// The paper's overhung rotor with the equivalent disk of the module
     /// docs. Its forward critical speeds are 48.1 Hz and 151.9 Hz
     /// (checked by the test suite against the paper's reported values).

@@ -1,24 +1,24 @@
 //! Scenario defaults of the rub simulation, in one place, each with its
 //! reason. The paper gives the contact law's parameters only for its
 //! rigid-ring comparison (section 3.5: k = 1e7 N/m, μ = 0.1, r0 = 10 mm);
-//! it gives no unbalance. These defaults are **provisional**: the paper's
-//! ≈ 80 Hz asynchronous component (validation V9) is not yet reproduced at
-//! its μ = 0.1, since with its lightly damped bearings many speeds end in
-//! dry-whip backward whirl, which the solver reports as a casing breach
-//! (docs/calibration.md records the studies and why).
+//! it gives no unbalance and no rotor damping besides the bearings'. The
+//! defaults take the paper's μ = 0.1 on the default machine
+//! ([`crate::model::rotor::Rotor::default_machine`], whose shaft damping is
+//! chosen from the whirl-balance law). docs/calibration.md (study 10) has
+//! the table of every paper row against these defaults.
 
 /// Contact stiffness per ring node, N/m: the paper's k_casing (section 3.5).
 /// With one node in contact in series with the default casing's 2.0e7 N/m
 /// point stiffness it gives 6.7e6 N/m (see
 /// [`crate::model::casing::params::defaults::THICKNESS_M`]).
 pub const CONTACT_STIFFNESS_N_PER_M: f64 = 1e7;
-/// Friction coefficient. The paper gives μ = 0.1 for its rigid-ring
-/// comparison only (section 3.5). With the paper's lightly damped bearings
-/// μ = 0.1 ends in dry-whip backward whirl (a casing breach) at every speed
-/// from 47 to 100 Hz at 0.25 kg·m on the default casing, while μ = 0.02 keeps
-/// the rub bounded there (docs/calibration.md, study 1); the critical μ of
-/// the rigid ring is ≈ 0.02 as well. Provisional.
-pub const FRICTION_COEFFICIENT: f64 = 0.02;
+/// Friction coefficient: the paper's μ = 0.1 (section 3.5). On the
+/// paper's rotor with its bearing damping alone (ζ₁ ≈ 1.1 %) it ends in
+/// dry-whip backward whirl (a casing breach) at most speeds; on the default
+/// machine (ζ₁ ≈ 5.4 %) the whirl-balance law puts its backward whirl at
+/// ≈ 80 Hz and the rub stays bounded from 30 to 100 Hz at 0.25 kg·m
+/// (docs/calibration.md, study 10).
+pub const FRICTION_COEFFICIENT: f64 = 0.1;
 /// Unbalance, kg·m. The default rotor's linear 1X response is ≈ 0.045 m per
 /// kg·m at 70 Hz (`rubgen unbalance`), so contact through the 10 mm
 /// clearance at 70 Hz needs ≈ 0.22 kg·m; 0.25 kg·m reaches the casing from

@@ -31,6 +31,7 @@ pub mod rub_class;
 pub mod run;
 pub mod scenario;
 mod steady;
+pub mod unbalance_ramp;
 
 pub use async_component::AsyncComponent;
 pub use casing_plant::CasingPlant;
@@ -48,3 +49,4 @@ pub use scenario::{
     RubScenario, RubScenarioBuilder, Start, Stator,
 };
 pub use steady::{SteadyDetector, SteadySettings};
+pub use unbalance_ramp::{AUTO_START_RAMP_S, UnbalanceRamp};

@@ -96,8 +96,7 @@ pub(super) fn run(
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
         t_end = t1;
-        let phasor = plant.phasor(t1);
-        let pred = plant.advance(&mut state, contact.force_n, phasor);
+        let pred = plant.advance(&mut state, contact.force_n, t0);
         // Newton starts from the linear extrapolation of the last two
         // forces (smooth while the contact lasts).
         let mut f = if contact.normal_n > 0.0 && before.normal_n > 0.0 {
@@ -120,13 +119,7 @@ pub(super) fn run(
         contact = ring_force(ring, &y, spin, disk_radius_m);
         // Use the solved force (consistent with the state to the tolerance).
         contact.force_n = f;
-        if rec.accept(&sample(
-            ring,
-            t1,
-            &y,
-            &contact,
-            plant.unbalance_force_at(phasor),
-        ))? {
+        if rec.accept(&sample(ring, t1, &y, &contact, plant.unbalance_force(t1)))? {
             break;
         }
     }

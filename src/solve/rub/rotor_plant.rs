@@ -7,9 +7,12 @@
 //! (superposition: ξ obeys the same equations driven by the rub force
 //! alone). The unbalance then costs nothing per step: its contribution to
 //! the outputs is the closed-form steady state y_p(t) = Re(P e^{iΩt} +
-//! M e^{−iΩt}) per output, added when the disk is read.
+//! M e^{−iΩt}) per output, added when the disk is read. A ramped
+//! unbalance ([`UnbalanceRamp`]) enters as the force it withholds,
+//! (s(t) − 1)·U Ω² e^{i(Ωt+φ)}, added to the rub force on the disk.
 
 use super::error::RubError;
+use super::unbalance_ramp::UnbalanceRamp;
 use crate::model::rotor::{DOFS_PER_NODE, Rotor};
 use crate::solve::modal::{Measured, rotor_first_order};
 use crate::solve::propagator::{ChainedState, ChainedStep, ModalState, Propagator, SinusoidDrive};
@@ -40,6 +43,9 @@ pub struct RotorPlant {
     pub unbalance_kgm: f64,
     /// Unbalance angular position at t = 0, rad.
     pub unbalance_phase_rad: f64,
+    /// The unbalance's start ramp, if any (full unbalance throughout when
+    /// `None`).
+    ramp: Option<UnbalanceRamp>,
 }
 
 impl RotorPlant {
@@ -88,7 +94,36 @@ impl RotorPlant {
             unbalance_force_n: unbalance_kgm * omega * omega,
             unbalance_kgm,
             unbalance_phase_rad,
+            ramp: None,
         })
+    }
+
+    /// The plant with the unbalance ramped by `ramp` (`None`: full
+    /// unbalance from t = 0).
+    pub fn with_ramp(mut self, ramp: Option<UnbalanceRamp>) -> Self {
+        self.ramp = ramp;
+        self
+    }
+
+    /// The force the ramp withholds at `t_s` (zero without a ramp and once
+    /// it has ended): (s(t) − 1) times the full unbalance force, N.
+    fn withheld(&self, t_s: f64) -> [f64; 2] {
+        let Some(ramp) = self.ramp else {
+            return [0.0; 2];
+        };
+        let k = ramp.scale(t_s) - 1.0;
+        if k == 0.0 {
+            return [0.0; 2];
+        }
+        let f = self.full_unbalance_force_at(self.phasor(t_s));
+        [k * f[0], k * f[1]]
+    }
+
+    /// `f` plus the withheld force at `t_s`: the disk's whole non-linear
+    /// input besides the steady unbalance.
+    fn with_withheld(&self, f: [f64; 2], t_s: f64) -> [f64; 2] {
+        let w = self.withheld(t_s);
+        [f[0] + w[0], f[1] + w[1]]
     }
 
     /// The state that starts the run at `scale` times the linear steady
@@ -121,20 +156,24 @@ impl RotorPlant {
     /// end-of-step contribution (see [`ChainedStep`]), which each
     /// [`Self::advance`] then carries into the next step.
     pub fn run_state(&self, state: &ModalState, f: [f64; 2]) -> ChainedState {
-        self.chained.deferred(state, f)
+        self.chained.deferred(state, self.with_withheld(f, 0.0))
     }
 
-    /// Advance the run state over [t, t + h] whose start rub force `f` is the
-    /// end force of the step before (from [`Self::run_state`] or the last
-    /// `advance`), and return the disk's predicted (force-free) end state at
-    /// the instant of phasor `p` ([`Self::phasor`] of t + h). The end force,
-    /// once solved, acts on the disk through [`Self::end_sensitivity`] and
-    /// enters the state with the next step.
-    pub fn advance(&self, state: &mut ChainedState, f: [f64; 2], p: c64) -> DiskState {
-        let deviation = self.chained.advance(state, f);
-        let mut y = self.linear_disk_at(p);
-        for (v, d) in y.iter_mut().zip(deviation) {
-            *v += d;
+    /// Advance the run state over [t0, t0 + h] whose start rub force `f` is
+    /// the end force of the step before (from [`Self::run_state`] or the
+    /// last `advance`), and return the disk's predicted end state at
+    /// t0 + h, free of the end rub force. The end rub force, once solved,
+    /// acts on the disk through [`Self::end_sensitivity`] and enters the
+    /// state with the next step. The ramp's withheld force is part of the
+    /// input at both ends.
+    pub fn advance(&self, state: &mut ChainedState, f: [f64; 2], t0_s: f64) -> DiskState {
+        let t1_s = t0_s + self.step_s();
+        let deviation = self.chained.advance(state, self.with_withheld(f, t0_s));
+        let mut y = self.linear_disk_at(self.phasor(t1_s));
+        let w = self.withheld(t1_s);
+        for (row, (v, d)) in y.iter_mut().zip(deviation).enumerate() {
+            let s = &self.end_sensitivity[row];
+            *v += d + s[0] * w[0] + s[1] * w[1];
         }
         y
     }
@@ -144,7 +183,7 @@ impl RotorPlant {
     /// from the run state `state` whose last step ended with the rub force
     /// `f`: the deviation plus the linear unbalance response at `t_s`.
     pub fn system_state(&self, state: &ChainedState, f: [f64; 2], t_s: f64) -> Vec<f64> {
-        let mut eta = self.chained.undeferred(state, f);
+        let mut eta = self.chained.undeferred(state, self.with_withheld(f, t_s));
         let steady = self.propagator.sinusoid_steady_state(&self.unbalance, t_s);
         for (e, p) in eta.0.iter_mut().zip(&steady.0) {
             *e += p;
@@ -187,14 +226,16 @@ impl RotorPlant {
         y
     }
 
-    /// Unbalance force (x, y) at time t, N.
+    /// Unbalance force (x, y) acting at time t, ramp included, N.
     pub fn unbalance_force(&self, t_s: f64) -> [f64; 2] {
-        self.unbalance_force_at(self.phasor(t_s))
+        let scale = self.ramp.map_or(1.0, |r| r.scale(t_s));
+        let f = self.full_unbalance_force_at(self.phasor(t_s));
+        [scale * f[0], scale * f[1]]
     }
 
-    /// [`Self::unbalance_force`] at the instant of phasor `p`:
-    /// U Ω² (cos, sin)(Ωt + φ).
-    pub fn unbalance_force_at(&self, p: c64) -> [f64; 2] {
+    /// The full unbalance force at the instant of phasor `p`
+    /// ([`Self::phasor`]): U Ω² (cos, sin)(Ωt + φ).
+    fn full_unbalance_force_at(&self, p: c64) -> [f64; 2] {
         let f = p * self.unbalance_phasor;
         [f.re, f.im]
     }

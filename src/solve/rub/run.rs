@@ -21,6 +21,7 @@ use super::rigid_ring_step;
 use super::rotor_plant::RotorPlant;
 use super::scenario::{AUTO_START_GAP_FRACTION, RubScenario, Start, Stator};
 use super::steady::SteadyDetector;
+use super::unbalance_ramp::{AUTO_START_RAMP_S, UnbalanceRamp};
 use crate::model::casing::reduced_casing;
 
 /// Diagnostics of the integration.
@@ -103,12 +104,17 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
         scenario.unbalance_phase_rad,
         scenario.integration.dt_s,
     )?;
-    let initial = match from {
+    let (initial, ramp) = match from {
         None => initial_state(scenario, &plant),
-        Some(end) => plant
-            .deviation_of(&end.rotor_state)
-            .ok_or_else(|| continuation::mismatch("rotor_state", "a state of the same rotor"))?,
+        Some(end) => (
+            plant.deviation_of(&end.rotor_state).ok_or_else(|| {
+                continuation::mismatch("rotor_state", "a state of the same rotor")
+            })?,
+            None,
+        ),
     };
+    let plant = plant.with_ramp(ramp);
+    let scenario = &settling_past(scenario, ramp);
     match &scenario.stator {
         Stator::RigidRing(ring) => {
             rigid_ring_step::run(scenario, &plant, ring, disk_radius_m, initial)
@@ -150,14 +156,17 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
     }
 }
 
-/// The initial modal state of the rotor for the scenario's start.
+/// The initial modal state of the rotor for the scenario's start, and the
+/// unbalance ramp that goes with it ([`Start::Auto`] when the linear orbit
+/// does not fit: the rotor starts on the exact steady orbit of the scaled
+/// unbalance, which then grows to the full value).
 fn initial_state(
     scenario: &RubScenario,
     plant: &RotorPlant,
-) -> crate::solve::propagator::ModalState {
+) -> (crate::solve::propagator::ModalState, Option<UnbalanceRamp>) {
     match scenario.integration.start {
-        Start::Rest => plant.scaled_linear_steady_state(0.0),
-        Start::LinearSteadyState => plant.scaled_linear_steady_state(1.0),
+        Start::Rest => (plant.scaled_linear_steady_state(0.0), None),
+        Start::LinearSteadyState => (plant.scaled_linear_steady_state(1.0), None),
         Start::Auto => {
             let period = 1.0 / scenario.speed_hz;
             let max_radius = (0..64)
@@ -167,13 +176,32 @@ fn initial_state(
                 })
                 .fold(0.0, f64::max);
             let allowed = AUTO_START_GAP_FRACTION * scenario.min_gap_m().max(0.0);
-            let scale = if max_radius > allowed {
-                allowed / max_radius
-            } else {
-                1.0
+            if max_radius <= allowed {
+                return (plant.scaled_linear_steady_state(1.0), None);
+            }
+            let scale = allowed / max_radius;
+            let ramp = UnbalanceRamp {
+                start_scale: scale,
+                duration_s: AUTO_START_RAMP_S,
             };
-            plant.scaled_linear_steady_state(scale)
+            (plant.scaled_linear_steady_state(scale), Some(ramp))
         }
+    }
+}
+
+/// The scenario, settling at least until the unbalance `ramp` has ended
+/// (so that the analysis window never sees a growing unbalance).
+fn settling_past(
+    scenario: &RubScenario,
+    ramp: Option<UnbalanceRamp>,
+) -> std::borrow::Cow<'_, RubScenario> {
+    match ramp {
+        Some(r) if scenario.integration.min_settle_s < r.duration_s => {
+            let mut s = scenario.clone();
+            s.integration.min_settle_s = r.duration_s;
+            std::borrow::Cow::Owned(s)
+        }
+        _ => std::borrow::Cow::Borrowed(scenario),
     }
 }
 

@@ -81,12 +81,16 @@ pub enum Start {
     Rest,
     /// From the linear (contact-free) unbalance steady state.
     LinearSteadyState,
-    /// From the linear steady state, scaled down where needed so that its
-    /// orbit stays within [`AUTO_START_GAP_FRACTION`] of the smallest gap:
-    /// no transient to wait for when the run does not rub, and a gentle
-    /// approach (the orbit grows into the casing at the rate of the free
-    /// transient) instead of the impact of a start from rest at full speed,
-    /// or a start already deep inside the casing.
+    /// From the linear steady state when its orbit stays within
+    /// [`AUTO_START_GAP_FRACTION`] of the smallest gap (no transient to wait
+    /// for when the run does not rub). Otherwise from the exact steady orbit
+    /// of the unbalance scaled down until it fits, with the unbalance then
+    /// growing to its full value over
+    /// [`crate::solve::rub::AUTO_START_RAMP_S`] (a raised cosine,
+    /// [`crate::solve::rub::UnbalanceRamp`]): the orbit grows into the
+    /// casing over several decay times, instead of the impact of a start
+    /// from rest at full speed, or a start already deep inside the casing.
+    /// The analysis window starts after the ramp.
     Auto,
 }
 

@@ -75,8 +75,7 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
         let t0 = k as f64 * dt;
         let t1 = t0 + dt;
         t_end = t1;
-        let phasor = rotor.phasor(t1);
-        let pred = rotor.advance(&mut state_r, total_on_disk(&contacts), phasor);
+        let pred = rotor.advance(&mut state_r, total_on_disk(&contacts), t0);
         casing.predict(&mut state_c, &modal_forces);
         let (solved, report, contact) = solve_contacts(
             &step,
@@ -95,7 +94,7 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
         // The end state: the prediction plus the end force's exact effect.
         let y = step.disk_with(&pred, total_on_disk(&contacts));
         let sample = Sample {
-            unbalance_n: rotor.unbalance_force_at(phasor),
+            unbalance_n: rotor.unbalance_force(t1),
             ..record(&step, &state_c, t1, &y, &contacts, contact)
         };
         if rec.accept(&sample)? {
