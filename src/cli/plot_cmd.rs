@@ -240,10 +240,7 @@ fn campbell_plot(args: &PlotArgs) -> anyhow::Result<CampbellPlot> {
     Ok(CampbellPlot {
         diagram,
         critical,
-        rotor_label: match &args.scenario.rotor.rotor {
-            Some(path) => format!("rotor {}", path.display()),
-            None => "default rotor (paper Table 1)".into(),
-        },
+        rotor_label: args.scenario.rotor.label(),
     })
 }
 

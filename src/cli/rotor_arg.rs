@@ -39,10 +39,7 @@ impl RotorArg {
             None => Rotor::default_machine(),
             Some(path) => Rotor::from_toml_file(path).map_err(|e| BadInput(e.to_string()))?,
         };
-        if self.rotor_alpha_per_s.is_none()
-            && self.rotor_beta_s.is_none()
-            && self.rotor_modal_damping_ratio.is_none()
-        {
+        if !self.damping_flags_given() {
             return Ok(rotor);
         }
         let d = &mut rotor.structural_damping;
@@ -55,15 +52,40 @@ impl RotorArg {
         Ok(rotor)
     }
 
-    /// A short label of the rotor's origin for reports.
+    /// A short label of the rotor's origin for reports, naming the damping
+    /// flags when they replace the rotor's own.
     pub fn label(&self) -> String {
-        match &self.rotor {
-            None => {
-                "default machine (paper Table 1, the README's equivalent disk, shaft β = 1.2e-3 s)"
-                    .into()
+        let base = match &self.rotor {
+            None if !self.damping_flags_given() => {
+                return "default machine (paper Table 1, the README's equivalent disk, \
+                        shaft β = 1.2e-3 s)"
+                    .into();
             }
+            None => "paper Table 1 rotor".to_string(),
             Some(p) => p.display().to_string(),
+        };
+        if !self.damping_flags_given() {
+            return base;
         }
+        let flag = |name: &str, v: Option<f64>| v.map(|v| format!(" {name} {v}"));
+        let flags: String = [
+            flag("--rotor-alpha-per-s", self.rotor_alpha_per_s),
+            flag("--rotor-beta-s", self.rotor_beta_s),
+            flag(
+                "--rotor-modal-damping-ratio",
+                self.rotor_modal_damping_ratio,
+            ),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        format!("{base} with{flags}")
+    }
+
+    fn damping_flags_given(&self) -> bool {
+        self.rotor_alpha_per_s.is_some()
+            || self.rotor_beta_s.is_some()
+            || self.rotor_modal_damping_ratio.is_some()
     }
 }
 

@@ -40,7 +40,9 @@ impl Model {
 /// Initial condition.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum StartArg {
-    /// The linear steady state if its orbit clears the stator, else rest.
+    /// The linear steady state if its orbit stays within 0.9 of the
+    /// smallest gap; else the steady orbit of the unbalance scaled down to
+    /// fit, with the unbalance raised to its full value over 0.3 s.
     Auto,
     /// From rest.
     Rest,

@@ -46,7 +46,16 @@ fn far_ring() -> Stator {
 }
 
 fn linear_run(start: Start, speed_hz: f64, duration_s: f64) -> (Vec<f64>, Vec<f64>) {
-    let sc = RubScenario::builder(Rotor::paper_default(), far_ring(), speed_hz)
+    linear_run_of(Rotor::paper_default(), start, speed_hz, duration_s)
+}
+
+fn linear_run_of(
+    rotor: Rotor,
+    start: Start,
+    speed_hz: f64,
+    duration_s: f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let sc = RubScenario::builder(rotor, far_ring(), speed_hz)
         .unbalance_kgm(0.01)
         .unbalance_phase_rad(0.4)
         .integration(Integration {
@@ -101,6 +110,38 @@ fn v5_time_integration_from_rest_matches_harmonic_solution() {
             dphase.to_degrees()
         );
     }
+}
+
+/// V5 on the default machine (shaft damping β = 1.2e-3 s): the damping the
+/// defaults add enters the time integration exactly as in the harmonic
+/// solution. From rest, 2 s at 50 Hz (32 decay times of its 5.4 %-damped
+/// first mode), the same tolerances.
+#[test]
+fn v5_default_machine_from_rest_matches_harmonic_solution() {
+    let speed_hz = 50.0;
+    let (t, x) = linear_run_of(Rotor::default_machine(), Start::Rest, speed_hz, 2.0);
+    let (amp, phase) = one_x(&t, &x, speed_hz);
+    let u = Unbalance {
+        node: 0,
+        magnitude_kgm: 0.01,
+        phase_rad: 0.4,
+    };
+    let exact = unbalance_response(&Rotor::default_machine(), &u, 0, &[speed_hz]).unwrap()[0];
+    let damped_less = unbalance_response(&Rotor::paper_default(), &u, 0, &[speed_hz]).unwrap()[0];
+    // The case tests the damping: it changes the response far beyond the
+    // tolerance.
+    assert!(rel(damped_less.x_amp_m, exact.x_amp_m) > 0.1);
+    assert!(
+        rel(amp, exact.x_amp_m) < 5e-3,
+        "amplitude {amp} vs {}",
+        exact.x_amp_m
+    );
+    let dphase = (phase - exact.x_phase_rad + PI).rem_euclid(2.0 * PI) - PI;
+    assert!(
+        dphase.abs().to_degrees() < 1.0,
+        "phase off by {:.3}°",
+        dphase.to_degrees()
+    );
 }
 
 /// Started on the modal steady state, the run is on the harmonic solution
