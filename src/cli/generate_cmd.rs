@@ -9,8 +9,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rubgen::pipeline::built_in_recipes;
 use rubgen::pipeline::dataset::check_output;
 use rubgen::pipeline::{
-    DEFAULT_CHUNK_SCENARIOS, GenerateOptions, Job, Layout, PipelineError, ShardId, finalize,
-    generate,
+    DEFAULT_CHUNK_SCENARIOS, GenerateOptions, Job, Layout, PipelineError, Resumed, ShardId,
+    finalize, generate,
 };
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -154,21 +154,49 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
     };
     let bar = progress_bar(range.end - range.start);
     let started = Instant::now();
-    let manifest = generate(&job, &options, &|n| bar.inc(n)).map_err(pipeline_error)?;
+    let generated = generate(&job, &options, &|n| bar.inc(n)).map_err(pipeline_error)?;
     bar.finish_and_clear();
     let wall_s = started.elapsed().as_secs_f64();
-    let c = &manifest.counts;
-    eprintln!(
-        "{}: shard {} — {} scenarios ({} candidates) in {wall_s:.1} s ({:.1} scenarios/s), {} rows, {} failed candidates, {} scenarios without rows",
-        out.display(),
-        shard_text(shard),
-        c.scenarios,
-        c.candidates,
-        c.scenarios as f64 / wall_s.max(1e-9),
-        c.rows,
-        c.failed_candidates,
-        c.scenarios_failed
+    let c = &generated.manifest.counts;
+    let totals = format!(
+        "{} rows, {} failed candidates, {} scenarios without rows",
+        c.rows, c.failed_candidates, c.scenarios_failed
     );
+    let (simulated, note) = match generated.resumed {
+        Resumed::Complete => {
+            eprintln!(
+                "{}: shard {} was already complete ({} scenarios, {totals}); nothing simulated",
+                out.display(),
+                shard_text(shard),
+                c.scenarios
+            );
+            (0, None)
+        }
+        Resumed::Chunks {
+            kept,
+            chunks,
+            kept_scenarios,
+        } => (
+            c.scenarios - kept_scenarios,
+            Some(format!(
+                "  resumed: {kept} of {chunks} chunks kept ({kept_scenarios} scenarios), the rest simulated"
+            )),
+        ),
+        Resumed::Fresh => (c.scenarios, None),
+    };
+    if generated.resumed != Resumed::Complete {
+        eprintln!(
+            "{}: shard {} — {} scenarios ({} candidates) in {wall_s:.1} s ({:.1} scenarios/s simulated), {totals}",
+            out.display(),
+            shard_text(shard),
+            c.scenarios,
+            c.candidates,
+            simulated as f64 / wall_s.max(1e-9),
+        );
+    }
+    if let Some(note) = note {
+        eprintln!("{note}");
+    }
     eprintln!("  class counts (scenarios): {:?}", c.class_counts);
     if shard.of == 1 {
         finalize(&Layout::new(&out)).map_err(pipeline_error)?;

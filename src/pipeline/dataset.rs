@@ -383,12 +383,40 @@ fn completed_shard(layout: &Layout, job: &Job, shard: ShardId) -> Option<ShardMa
     (m.recipe_toml == job.recipe_toml && m.recipe == job.name && intact).then_some(m)
 }
 
+/// What `--resume` found to keep in a shard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Resumed {
+    /// Nothing kept: a fresh run, or a resume that found no finished chunk.
+    Fresh,
+    /// `kept` of the shard's `chunks` chunks (`kept_scenarios` scenarios)
+    /// were finished and intact; only the others were simulated.
+    Chunks {
+        /// Chunks kept.
+        kept: usize,
+        /// Chunks of the shard.
+        chunks: usize,
+        /// Scenarios in the kept chunks.
+        kept_scenarios: u64,
+    },
+    /// The shard was already complete: nothing was simulated.
+    Complete,
+}
+
+/// A generated shard: its manifest and what a resume kept.
+#[derive(Debug, Clone)]
+pub struct Generated {
+    /// The shard's manifest (as written).
+    pub manifest: ShardManifest,
+    /// What `--resume` kept.
+    pub resumed: Resumed,
+}
+
 /// Generates one shard; `progress(n)` is called as slots finish.
 pub fn generate(
     job: &Job,
     o: &GenerateOptions,
     progress: &(dyn Fn(u64) + Sync),
-) -> Result<ShardManifest, PipelineError> {
+) -> Result<Generated, PipelineError> {
     let layout = Layout::new(&o.out_dir);
     let range = shard_indices(job.recipe.scenarios, o.shard.index, o.shard.of)
         .map_err(|e| PipelineError::BadOutput(e.to_string()))?;
@@ -403,7 +431,10 @@ pub fn generate(
     if o.resume {
         if let Some(m) = completed_shard(&layout, job, o.shard) {
             progress(range.end - range.start);
-            return Ok(m);
+            return Ok(Generated {
+                manifest: m,
+                resumed: Resumed::Complete,
+            });
         }
     }
     let work = layout.work_dir(o.shard);
@@ -421,15 +452,27 @@ pub fn generate(
     // records on disk until they are written out.
     let mut counts = Counts::default();
     let mut todo = Vec::new();
+    let (mut kept, mut kept_scenarios) = (0, 0);
     for (c, r) in &plan {
         match finished_chunk(&work, *c, &names) {
             Some(rec) => {
                 progress(r.end - r.start);
                 counts.add_slots(&rec.slots, rec.failures.len());
+                kept += 1;
+                kept_scenarios += r.end - r.start;
             }
             None => todo.push((*c, r.clone())),
         }
     }
+    let resumed = if kept > 0 {
+        Resumed::Chunks {
+            kept,
+            chunks: plan.len(),
+            kept_scenarios,
+        }
+    } else {
+        Resumed::Fresh
+    };
     let window = (SLOT_WINDOW_CHUNKS * o.chunk_scenarios) as usize;
     run_chunks(&ctx, &pool, &todo, window, progress, |c, r, results| {
         let rec = write_chunk(&work, c, r, results, &tables)?;
@@ -466,5 +509,5 @@ pub fn generate(
     if let Some(parent) = work.parent() {
         let _ = std::fs::remove_dir(parent);
     }
-    Ok(manifest)
+    Ok(Generated { manifest, resumed })
 }

@@ -52,7 +52,7 @@ pub mod table;
 pub mod waveforms;
 pub mod window_features;
 
-pub use dataset::{DEFAULT_CHUNK_SCENARIOS, GenerateOptions, Job, generate};
+pub use dataset::{DEFAULT_CHUNK_SCENARIOS, GenerateOptions, Generated, Job, Resumed, generate};
 pub use error::PipelineError;
 pub use layout::{Layout, ShardId};
 pub use manifest::{DatasetManifest, ShardManifest, finalize};

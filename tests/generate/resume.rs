@@ -20,11 +20,12 @@ fn chunk_records(work: &std::path::Path) -> usize {
         .unwrap_or(0)
 }
 
-/// Kill (SIGKILL) a run as soon as its first chunk is recorded; nothing
-/// final may exist then. One finished chunk file is then damaged. `--resume`
-/// keeps the intact chunks, redoes the damaged one, and the result is
-/// byte-identical (equal manifests with their SHA-256 of every file) to an
-/// uninterrupted run.
+/// Kill (SIGKILL) a run as soon as two chunks are recorded; nothing final
+/// may exist then. One finished chunk file is then damaged. `--resume`
+/// keeps the intact chunks and says how many, redoes the damaged one, and
+/// the result is byte-identical (equal manifests with their SHA-256 of
+/// every file) to an uninterrupted run. A second `--resume` says the shard
+/// was complete.
 #[test]
 fn kill_then_resume_equals_an_uninterrupted_run() {
     let d = scratch("resume");
@@ -55,14 +56,15 @@ fn kill_then_resume_equals_an_uninterrupted_run() {
         .unwrap();
     let work = killed.join(".work/shard-00000-of-00001");
     let start = Instant::now();
-    while chunk_records(&work) == 0 {
+    // Two chunks at least, so that one survives the damage below.
+    while chunk_records(&work) < 2 {
         assert!(
             start.elapsed() < Duration::from_secs(60),
-            "no chunk after 60 s"
+            "no two chunks after 60 s"
         );
         assert!(
             child.try_wait().unwrap().is_none(),
-            "finished before a chunk was seen"
+            "finished before two chunks were seen"
         );
         std::thread::sleep(Duration::from_millis(5));
     }
@@ -94,7 +96,12 @@ fn kill_then_resume_equals_an_uninterrupted_run() {
     let mut resume = args(&killed);
     resume.push("--resume".into());
     let resume: Vec<&str> = resume.iter().map(String::as_str).collect();
-    rubgen_ok(&resume);
+    let said = stderr_ok(&resume);
+    let kept = done - 1; // every finished chunk but the damaged one
+    assert!(
+        said.contains(&format!("resumed: {kept} of 18 chunks kept")),
+        "{said}"
+    );
     let a: Vec<String> = args(&clean);
     rubgen_ok(&a.iter().map(String::as_str).collect::<Vec<_>>());
     let ma = std::fs::read_to_string(killed.join("manifest.json")).unwrap();
@@ -104,13 +111,23 @@ fn kill_then_resume_equals_an_uninterrupted_run() {
         !work.exists(),
         "the work directory is removed once the shard is done"
     );
-    // A second --resume of a finished shard changes nothing.
-    rubgen_ok(&resume);
+    // A second --resume of a finished shard changes nothing, and says so.
+    let said = stderr_ok(&resume);
+    assert!(said.contains("was already complete"), "{said}");
+    assert!(!said.contains("scenarios/s"), "{said}");
     assert_eq!(
         std::fs::read_to_string(killed.join("manifest.json")).unwrap(),
         ma
     );
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Run rubgen, require success, and return what it wrote to stderr.
+fn stderr_ok(args: &[&str]) -> String {
+    let out = rubgen(args);
+    let said = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "rubgen {args:?} failed: {said}");
+    said
 }
 
 /// `--resume` refuses the unfinished work of a different recipe (exit 2).
