@@ -18,3 +18,4 @@ mod noise_floor;
 mod out_dir;
 mod resume;
 mod scenario_build;
+mod slurm_script;
