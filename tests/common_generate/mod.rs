@@ -38,12 +38,24 @@ pub fn rubgen(args: &[&str]) -> Output {
 
 /// `rubgen ARGS`, which must succeed.
 pub fn rubgen_ok(args: &[&str]) {
-    let out = rubgen(args);
+    stderr_ok(args);
+}
+
+/// Run rubgen, require success, and return what it wrote to stderr.
+pub fn stderr_ok(args: &[&str]) -> String {
+    let out = succeeded(rubgen(args), &format!("rubgen {args:?}"));
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// `out`, checked to be a success (the failure names `what` and shows its
+/// stderr).
+pub fn succeeded(out: Output, what: &str) -> Output {
     assert!(
         out.status.success(),
-        "rubgen {args:?} failed: {}",
+        "{what} failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
+    out
 }
 
 /// `rubgen generate RECIPE --recipes FILE --out OUT --threads 2`, which

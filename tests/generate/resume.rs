@@ -122,14 +122,6 @@ fn kill_then_resume_equals_an_uninterrupted_run() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
-/// Run rubgen, require success, and return what it wrote to stderr.
-fn stderr_ok(args: &[&str]) -> String {
-    let out = rubgen(args);
-    let said = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(out.status.success(), "rubgen {args:?} failed: {said}");
-    said
-}
-
 /// `--resume` refuses the unfinished work of a different recipe (exit 2).
 #[test]
 fn resume_refuses_work_of_another_recipe() {

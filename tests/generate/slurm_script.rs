@@ -35,8 +35,7 @@ fn task(out: &Path, task: u32, min: u32, max: u32, extra: &[(&str, &str)]) -> Ou
 }
 
 fn ok(o: Output) -> Output {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    o
+    succeeded(o, "generate.sbatch")
 }
 
 #[test]

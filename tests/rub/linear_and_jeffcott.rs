@@ -56,8 +56,8 @@ fn linear_run_of(
     duration_s: f64,
 ) -> (Vec<f64>, Vec<f64>) {
     let sc = RubScenario::builder(rotor, far_ring(), speed_hz)
-        .unbalance_kgm(0.01)
-        .unbalance_phase_rad(0.4)
+        .unbalance_kgm(UNBALANCE.magnitude_kgm)
+        .unbalance_phase_rad(UNBALANCE.phase_rad)
         .integration(Integration {
             start,
             min_settle_s: duration_s,
@@ -79,36 +79,46 @@ fn linear_run_of(
     (h.time_s[s..].to_vec(), h.disk_x_m[s..].to_vec())
 }
 
+/// The unbalance of the linear runs (`linear_run_of`).
+const UNBALANCE: Unbalance = Unbalance {
+    node: 0,
+    magnitude_kgm: 0.01,
+    phase_rad: 0.4,
+};
+
+/// V5's check: `rotor` run from rest for `duration_s` at `speed_hz` has
+/// the 1X amplitude of the harmonic solution within 0.5 % and its phase
+/// within 1°. Returns the harmonic amplitude, m.
+fn from_rest_matches_harmonic(rotor: &Rotor, speed_hz: f64, duration_s: f64) -> f64 {
+    let (t, x) = linear_run_of(rotor.clone(), Start::Rest, speed_hz, duration_s);
+    let (amp, phase) = one_x(&t, &x, speed_hz);
+    let exact = unbalance_response(rotor, &UNBALANCE, 0, &[speed_hz]).unwrap()[0];
+    let dphase = (phase - exact.x_phase_rad + PI).rem_euclid(2.0 * PI) - PI;
+    eprintln!(
+        "V5 {speed_hz} Hz: amplitude error {:.2e}, phase error {:.2e} deg",
+        rel(amp, exact.x_amp_m),
+        dphase.to_degrees()
+    );
+    assert!(
+        rel(amp, exact.x_amp_m) < 5e-3,
+        "{speed_hz} Hz: amplitude {amp} vs {}",
+        exact.x_amp_m
+    );
+    assert!(
+        dphase.abs().to_degrees() < 1.0,
+        "{speed_hz} Hz: phase off by {:.3}°",
+        dphase.to_degrees()
+    );
+    exact.x_amp_m
+}
+
 /// From rest, after 6 s (18 decay times of the ≈1 %-damped first mode at
 /// 48 Hz: the transient is down to e⁻¹⁸ ≈ 1e-8), at 40, 50 and 100 Hz
 /// (below, at and above the first critical speed).
 #[test]
 fn v5_time_integration_from_rest_matches_harmonic_solution() {
     for speed_hz in [40.0, 50.0, 100.0] {
-        let (t, x) = linear_run(Start::Rest, speed_hz, 6.0);
-        let (amp, phase) = one_x(&t, &x, speed_hz);
-        let u = Unbalance {
-            node: 0,
-            magnitude_kgm: 0.01,
-            phase_rad: 0.4,
-        };
-        let exact = unbalance_response(&Rotor::paper_default(), &u, 0, &[speed_hz]).unwrap()[0];
-        assert!(
-            rel(amp, exact.x_amp_m) < 5e-3,
-            "{speed_hz} Hz: amplitude {amp} vs {}",
-            exact.x_amp_m
-        );
-        let dphase = (phase - exact.x_phase_rad + PI).rem_euclid(2.0 * PI) - PI;
-        eprintln!(
-            "V5 {speed_hz} Hz: amplitude error {:.2e}, phase error {:.2e} deg",
-            rel(amp, exact.x_amp_m),
-            dphase.to_degrees()
-        );
-        assert!(
-            dphase.abs().to_degrees() < 1.0,
-            "{speed_hz} Hz: phase off by {:.3}°",
-            dphase.to_degrees()
-        );
+        from_rest_matches_harmonic(&Rotor::paper_default(), speed_hz, 6.0);
     }
 }
 
@@ -119,29 +129,12 @@ fn v5_time_integration_from_rest_matches_harmonic_solution() {
 #[test]
 fn v5_default_machine_from_rest_matches_harmonic_solution() {
     let speed_hz = 50.0;
-    let (t, x) = linear_run_of(Rotor::default_machine(), Start::Rest, speed_hz, 2.0);
-    let (amp, phase) = one_x(&t, &x, speed_hz);
-    let u = Unbalance {
-        node: 0,
-        magnitude_kgm: 0.01,
-        phase_rad: 0.4,
-    };
-    let exact = unbalance_response(&Rotor::default_machine(), &u, 0, &[speed_hz]).unwrap()[0];
-    let damped_less = unbalance_response(&Rotor::paper_default(), &u, 0, &[speed_hz]).unwrap()[0];
+    let exact = from_rest_matches_harmonic(&Rotor::default_machine(), speed_hz, 2.0);
     // The case tests the damping: it changes the response far beyond the
     // tolerance.
-    assert!(rel(damped_less.x_amp_m, exact.x_amp_m) > 0.1);
-    assert!(
-        rel(amp, exact.x_amp_m) < 5e-3,
-        "amplitude {amp} vs {}",
-        exact.x_amp_m
-    );
-    let dphase = (phase - exact.x_phase_rad + PI).rem_euclid(2.0 * PI) - PI;
-    assert!(
-        dphase.abs().to_degrees() < 1.0,
-        "phase off by {:.3}°",
-        dphase.to_degrees()
-    );
+    let undamped =
+        unbalance_response(&Rotor::paper_default(), &UNBALANCE, 0, &[speed_hz]).unwrap()[0].x_amp_m;
+    assert!(rel(undamped, exact) > 0.1);
 }
 
 /// Started on the modal steady state, the run is on the harmonic solution
@@ -150,12 +143,7 @@ fn v5_default_machine_from_rest_matches_harmonic_solution() {
 fn v5_modal_steady_state_start_matches_harmonic_solution() {
     let (t, x) = linear_run(Start::LinearSteadyState, 50.0, 0.5);
     let (amp, _) = one_x(&t, &x, 50.0);
-    let u = Unbalance {
-        node: 0,
-        magnitude_kgm: 0.01,
-        phase_rad: 0.4,
-    };
-    let exact = unbalance_response(&Rotor::paper_default(), &u, 0, &[50.0]).unwrap()[0];
+    let exact = unbalance_response(&Rotor::paper_default(), &UNBALANCE, 0, &[50.0]).unwrap()[0];
     assert!(
         rel(amp, exact.x_amp_m) < 1e-6,
         "amplitude {amp} vs {}",

@@ -70,7 +70,9 @@ fn v9_80_and_100_hz_the_linear_orbit_clears_the_gap() {
         let t = &s.truth;
         assert_eq!(t.regime, Regime::NoRub, "{speed_hz} Hz: {t:?}");
         assert_eq!(t.contact_fraction, 0.0, "{speed_hz} Hz: {t:?}");
-        let linear = linear_orbit_radius_m(&scenario);
+        let linear = RotorPlant::of(&scenario)
+            .unwrap()
+            .linear_orbit_radius_m(256);
         assert!(linear < defaults::CLEARANCE_M, "{speed_hz} Hz: {linear}");
         assert!(
             (t.max_whirl_radius_m / linear - 1.0).abs() < 5e-3,
@@ -78,26 +80,6 @@ fn v9_80_and_100_hz_the_linear_orbit_clears_the_gap() {
             t.max_whirl_radius_m
         );
     }
-}
-
-/// Largest disk radius of the linear (contact-free) unbalance response.
-fn linear_orbit_radius_m(scenario: &RubScenario) -> f64 {
-    let plant = RotorPlant::new(
-        &scenario.rotor,
-        scenario.disk_node,
-        scenario.speed_hz,
-        scenario.unbalance_kgm,
-        scenario.unbalance_phase_rad,
-        scenario.integration.dt_s,
-    )
-    .unwrap();
-    let period_s = 1.0 / scenario.speed_hz;
-    (0..256)
-        .map(|k| {
-            let y = plant.linear_disk(k as f64 * period_s / 256.0);
-            y[0].hypot(y[1])
-        })
-        .fold(0.0, f64::max)
 }
 
 /// Paper section 3.2.1 (Figure 9): at 47 Hz a weak rub, the rotor nearly

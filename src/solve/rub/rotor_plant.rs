@@ -12,6 +12,7 @@
 //! (s(t) − 1)·U Ω² e^{i(Ωt+φ)}, added to the rub force on the disk.
 
 use super::error::RubError;
+use super::scenario::RubScenario;
 use super::unbalance_ramp::UnbalanceRamp;
 use crate::model::rotor::{DOFS_PER_NODE, Rotor};
 use crate::solve::modal::{Measured, rotor_first_order};
@@ -96,6 +97,31 @@ impl RotorPlant {
             unbalance_phase_rad,
             ramp: None,
         })
+    }
+
+    /// The plant of `scenario`: its rotor, rubbing disk, speed, unbalance
+    /// and step.
+    pub fn of(scenario: &RubScenario) -> Result<Self, RubError> {
+        RotorPlant::new(
+            &scenario.rotor,
+            scenario.disk_node,
+            scenario.speed_hz,
+            scenario.unbalance_kgm,
+            scenario.unbalance_phase_rad,
+            scenario.integration.dt_s,
+        )
+    }
+
+    /// Largest disk radius of the linear steady orbit, m, over `samples`
+    /// instants of one revolution.
+    pub fn linear_orbit_radius_m(&self, samples: usize) -> f64 {
+        let period_s = std::f64::consts::TAU / self.spin_rad_s;
+        (0..samples)
+            .map(|k| {
+                let y = self.linear_disk(k as f64 * period_s / samples as f64);
+                y[0].hypot(y[1])
+            })
+            .fold(0.0, f64::max)
     }
 
     /// The plant with the unbalance ramped by `ramp` (`None`: full

@@ -96,14 +96,7 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
     crate::solve::sequential_linear_algebra();
     scenario.validate()?;
     let disk_radius_m = scenario.disk_radius_m();
-    let plant = RotorPlant::new(
-        &scenario.rotor,
-        scenario.disk_node,
-        scenario.speed_hz,
-        scenario.unbalance_kgm,
-        scenario.unbalance_phase_rad,
-        scenario.integration.dt_s,
-    )?;
+    let plant = RotorPlant::of(scenario)?;
     let (initial, ramp) = match from {
         None => initial_state(scenario, &plant),
         Some(end) => (
@@ -168,13 +161,7 @@ fn initial_state(
         Start::Rest => (plant.scaled_linear_steady_state(0.0), None),
         Start::LinearSteadyState => (plant.scaled_linear_steady_state(1.0), None),
         Start::Auto => {
-            let period = 1.0 / scenario.speed_hz;
-            let max_radius = (0..64)
-                .map(|k| {
-                    let y = plant.linear_disk(k as f64 * period / 64.0);
-                    y[0].hypot(y[1])
-                })
-                .fold(0.0, f64::max);
+            let max_radius = plant.linear_orbit_radius_m(64);
             let allowed = AUTO_START_GAP_FRACTION * scenario.min_gap_m().max(0.0);
             if max_radius <= allowed {
                 return (plant.scaled_linear_steady_state(1.0), None);
