@@ -43,6 +43,20 @@ pub fn write_history(
         f64_column("unbalance_fy_n", &h.unbalance_fy_n),
         f64_column("penetration_m", &h.penetration_m),
     ];
+    // The foundation's motion, only for a rotor that stands on one (all
+    // zero on rigid ground).
+    let moving = |v: &[f64]| v.iter().any(|&x| x != 0.0);
+    let foundation = [
+        ("frame_x_m", &h.frame_x_m),
+        ("frame_y_m", &h.frame_y_m),
+        ("housing1_x_m", &h.housing_m[0][0]),
+        ("housing1_y_m", &h.housing_m[0][1]),
+        ("housing2_x_m", &h.housing_m[1][0]),
+        ("housing2_y_m", &h.housing_m[1][1]),
+    ];
+    if foundation.iter().any(|(_, v)| moving(v)) {
+        columns.extend(foundation.iter().map(|(name, v)| f64_column(name, v)));
+    }
     let nodes: Vec<i32> = h.nodes_in_contact.iter().map(|&n| n as i32).collect();
     columns.push((
         Field::new("nodes_in_contact", DataType::Int32, false),

@@ -72,7 +72,10 @@ pub fn slice_history(h: &History, range: Range<usize>) -> History {
         unbalance_fx_n: s(&h.unbalance_fx_n),
         unbalance_fy_n: s(&h.unbalance_fy_n),
         penetration_m: s(&h.penetration_m),
-        nodes_in_contact: h.nodes_in_contact[range].to_vec(),
+        nodes_in_contact: h.nodes_in_contact[range.clone()].to_vec(),
+        frame_x_m: s(&h.frame_x_m),
+        frame_y_m: s(&h.frame_y_m),
+        housing_m: h.housing_m.each_ref().map(|xy| xy.each_ref().map(|v| s(v))),
     }
 }
 

@@ -215,6 +215,8 @@ fn history_of(t: &Table) -> Result<History, PlotError> {
         .iter()
         .map(|&n| n.clamp(0, i64::from(u32::MAX)) as u32)
         .collect();
+    let samples = t.f64s("time_s")?.len();
+    let optional = |name: &str| f(name).unwrap_or_else(|_| vec![0.0; samples]);
     Ok(History {
         time_s: f("time_s")?,
         disk_x_m: f("disk_x_m")?,
@@ -229,6 +231,13 @@ fn history_of(t: &Table) -> Result<History, PlotError> {
         unbalance_fx_n: f("unbalance_fx_n")?,
         unbalance_fy_n: f("unbalance_fy_n")?,
         penetration_m: f("penetration_m")?,
+        // Written only for a rotor on a foundation: zero otherwise.
+        frame_x_m: optional("frame_x_m"),
+        frame_y_m: optional("frame_y_m"),
+        housing_m: [
+            [optional("housing1_x_m"), optional("housing1_y_m")],
+            [optional("housing2_x_m"), optional("housing2_y_m")],
+        ],
         nodes_in_contact: nodes,
     })
 }

@@ -73,7 +73,7 @@ pub fn unbalance_response_dofs(
     }
     use faer::linalg::solvers::Solve;
     let q = d.partial_piv_lu().solve(&rhs);
-    let mut out = vec![c64::new(0.0, 0.0); DOFS_PER_NODE * rotor.node_count()];
+    let mut out = vec![c64::new(0.0, 0.0); rotor.dof_count()];
     for (i, &dof) in matrices.dofs.iter().enumerate() {
         out[dof] = q[(i, 0)];
     }

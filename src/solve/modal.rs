@@ -104,7 +104,13 @@ pub fn modes_of(
         // Lower half of the state is η̇ = λη.
         let eta: Vec<c64> = (0..n).map(|i| u[(n + i, k)] / lambda).collect();
         let full = condensed.expand(&basis.to_physical(&eta));
-        let mut shape = vec![c64::new(0.0, 0.0); DOFS_PER_NODE * node_count];
+        // Shaft DOFs first, then any pedestal and frame DOFs.
+        let dofs = m
+            .dofs
+            .iter()
+            .map(|d| d + 1)
+            .fold(DOFS_PER_NODE * node_count, usize::max);
+        let mut shape = vec![c64::new(0.0, 0.0); dofs];
         for (i, &dof) in m.dofs.iter().enumerate() {
             shape[dof] = full[i];
         }
@@ -389,6 +395,23 @@ pub fn rotor_first_order(
     input_dofs: &[usize],
     outputs: &[(usize, Measured)],
 ) -> Result<FirstOrderSystem, SolveError> {
+    let inputs: Vec<Vec<(usize, f64)>> = input_dofs.iter().map(|&d| vec![(d, 1.0)]).collect();
+    let outputs: Vec<(Vec<(usize, f64)>, Measured)> =
+        outputs.iter().map(|&(d, w)| (vec![(d, 1.0)], w)).collect();
+    rotor_first_order_combined(m, spin_hz, &inputs, &outputs)
+}
+
+/// [`rotor_first_order`] with each input a force pattern over several DOFs
+/// (input j puts `weight · u_j` on each of its `(dof, weight)` pairs: a rub
+/// force on the disk with its reaction on the frame is
+/// `[(disk_x, 1), (frame_x, −1)]`) and each output a weighted sum of DOFs
+/// (the disk relative to the frame is `[(disk_x, 1), (frame_x, −1)]`).
+pub fn rotor_first_order_combined(
+    m: &RotorMatrices,
+    spin_hz: f64,
+    inputs: &[Vec<(usize, f64)>],
+    outputs: &[(Vec<(usize, f64)>, Measured)],
+) -> Result<FirstOrderSystem, SolveError> {
     let condensed = condense_massless(m, spin_hz)?;
     let basis = ModalBasis::new(&condensed.matrices, spin_hz)?;
     let a = basis.state_matrix(&condensed.matrices, 2.0 * std::f64::consts::PI * spin_hz);
@@ -405,20 +428,26 @@ pub fn rotor_first_order(
                 allowed: "a free DOF that carries mass".into(),
             })
     };
-    let mut b = Mat::zeros(2 * n, input_dofs.len());
-    for (col, &dof) in input_dofs.iter().enumerate() {
-        let p = position(dof)?;
-        for k in 0..n {
-            b[(n + k, col)] = basis.phi[(p, k)];
+    let mut b = Mat::zeros(2 * n, inputs.len());
+    for (col, pattern) in inputs.iter().enumerate() {
+        for &(dof, weight) in pattern {
+            let p = position(dof)?;
+            for k in 0..n {
+                b[(n + k, col)] += weight * basis.phi[(p, k)];
+            }
         }
     }
     let mut c = Mat::zeros(outputs.len(), 2 * n);
-    for (row, &(dof, what)) in outputs.iter().enumerate() {
-        let p = position(dof)?;
-        for k in 0..n {
-            match what {
-                Measured::Displacement => c[(row, k)] = basis.phi[(p, k)] / basis.scale[k],
-                Measured::Velocity => c[(row, n + k)] = basis.phi[(p, k)],
+    for (row, (pattern, what)) in outputs.iter().enumerate() {
+        for &(dof, weight) in pattern {
+            let p = position(dof)?;
+            for k in 0..n {
+                match what {
+                    Measured::Displacement => {
+                        c[(row, k)] += weight * basis.phi[(p, k)] / basis.scale[k]
+                    }
+                    Measured::Velocity => c[(row, n + k)] += weight * basis.phi[(p, k)],
+                }
             }
         }
     }

@@ -440,11 +440,13 @@ impl<const I: usize, const O: usize> ChainedStep<I, O> {
 }
 
 impl Propagator {
-    /// The [`ChainedStep`] of this propagator; `None` unless it has exactly
-    /// I inputs and O outputs.
+    /// The [`ChainedStep`] of this propagator over its first I inputs and
+    /// first O output rows (further inputs enter with
+    /// [`Self::add_known_input`], further rows are read with an
+    /// [`OutputTap`]); `None` unless it has at least I inputs and O outputs.
     pub fn chained<const I: usize, const O: usize>(&self) -> Option<ChainedStep<I, O>> {
         let n = self.len();
-        if self.inputs != I || self.output.len() != O * n {
+        if self.inputs < I || self.output.len() < O * n {
             return None;
         }
         let modes = self
@@ -452,7 +454,7 @@ impl Propagator {
             .iter()
             .enumerate()
             .map(|(k, m)| {
-                let b = |j: usize| self.input[k * I + j];
+                let b = |j: usize| self.input[k * self.inputs + j];
                 ChainedMode {
                     e: m.e,
                     carry: std::array::from_fn(|j| (m.e * m.w1 + m.w0) * b(j)),
@@ -462,6 +464,119 @@ impl Propagator {
             })
             .collect();
         Some(ChainedStep { modes })
+    }
+}
+
+/// Output rows of a [`Propagator`] read from the kept state ζ of its
+/// [`ChainedStep`], outside the fused pass: outputs only some runs need
+/// (the frame and pedestal motion of a rotor on a foundation), so the
+/// others pay nothing for them. A row can also be read differentiated in
+/// time: d/dt Re(c̃ η) = Re(c̃ λ η) for the free response, which with the
+/// system's direct feedthrough (added by the caller) is the derivative of
+/// the output (a velocity row gives an acceleration).
+#[derive(Debug, Clone)]
+pub struct OutputTap {
+    /// Weights per row and mode, rows × modes, row-major.
+    weights: Vec<c64>,
+    /// ∂y_end/∂u_end per row and input, rows × inputs, row-major.
+    end: Vec<f64>,
+    inputs: usize,
+    rows: usize,
+}
+
+impl OutputTap {
+    /// The rows' values of the kept state `zeta`: after
+    /// [`ChainedStep::advance`], the prediction at the end of the step,
+    /// free of the end input.
+    pub fn read(&self, zeta: &ChainedState) -> Vec<f64> {
+        let n = zeta.0.len();
+        (0..self.rows)
+            .map(|r| {
+                self.weights[r * n..(r + 1) * n]
+                    .iter()
+                    .zip(&zeta.0)
+                    .map(|(c, z)| c.re * z.re - c.im * z.im)
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// ∂(row)_end/∂(input col)_end through the state (feedthrough not
+    /// included).
+    pub fn end_sensitivity(&self, row: usize, col: usize) -> f64 {
+        self.end[row * self.inputs + col]
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+}
+
+impl Propagator {
+    /// Sensitivity of output `row` at the end of a step to input `col` at
+    /// the start of the step (FOH weight I₁ − I₂/h): ∂y₁/∂u₀.
+    pub fn start_sensitivity(&self, row: usize, col: usize) -> f64 {
+        let n = self.len();
+        (0..n)
+            .map(|k| {
+                (self.output[row * n + k] * self.input[k * self.inputs + col] * self.modes[k].w0).re
+            })
+            .sum()
+    }
+
+    /// Add to the kept state of a [`ChainedStep`] over the same modes, just
+    /// advanced over a step, the whole first-order-hold contribution of an
+    /// input known at both ends of that step (column `col`, not one of the
+    /// chained step's deferred inputs): ζ += b̃_col (w₀ u₀ + w₁ u₁). Its
+    /// effect on an output row is [`Self::start_sensitivity`] · u₀ +
+    /// [`Self::end_sensitivity`] · u₁.
+    pub fn add_known_input(&self, zeta: &mut ChainedState, col: usize, u0: f64, u1: f64) {
+        if u0 == 0.0 && u1 == 0.0 {
+            return;
+        }
+        let n = self.len();
+        let (g0, g1) = (
+            &self.start_gain[col * n..(col + 1) * n],
+            &self.end_gain[col * n..(col + 1) * n],
+        );
+        for ((z, a), b) in zeta.0.iter_mut().zip(g0).zip(g1) {
+            *z += a * u0 + b * u1;
+        }
+    }
+
+    /// An [`OutputTap`] of the output rows `rows`, each differentiated in
+    /// time when `differentiate`.
+    pub fn tap(&self, rows: &[usize], differentiate: bool) -> OutputTap {
+        let n = self.len();
+        let weights: Vec<c64> = rows
+            .iter()
+            .flat_map(|&r| (0..n).map(move |k| (r, k)))
+            .map(|(r, k)| {
+                let c = self.output[r * n + k];
+                if differentiate {
+                    c * self.eigenvalues[k]
+                } else {
+                    c
+                }
+            })
+            .collect();
+        let end = (0..rows.len())
+            .flat_map(|r| (0..self.inputs).map(move |j| (r, j)))
+            .map(|(r, j)| {
+                (0..n)
+                    .map(|k| {
+                        (weights[r * n + k] * self.input[k * self.inputs + j] * self.modes[k].w1).re
+                    })
+                    .sum()
+            })
+            .collect();
+        OutputTap {
+            weights,
+            end,
+            inputs: self.inputs,
+            rows: rows.len(),
+        }
     }
 }
 

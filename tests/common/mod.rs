@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use rubgen::model::Material;
+use std::f64::consts::PI;
 
 pub mod jeffcott;
 use rubgen::model::rotor::{Dof, ElementSpec, Rotor, Support};
@@ -26,6 +27,8 @@ pub fn uniform_beam(
         disks: vec![],
         bearings: vec![],
         supports,
+        pedestals: vec![],
+        frame: None,
         structural_damping: Default::default(),
     }
 }
@@ -64,4 +67,18 @@ pub fn standstill_pairs_hz(rotor: &Rotor, count: usize) -> Vec<f64> {
 /// Relative error |a − b| / |b|.
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
+}
+
+/// 1X complex amplitude of a signal sampled at `t` over whole revolutions:
+/// X = (2/N) Σ x e^{−iΩt} (exact for a pure 1X signal sampled uniformly over
+/// an integer number of periods).
+pub fn one_x(t: &[f64], x: &[f64], speed_hz: f64) -> (f64, f64) {
+    let w = 2.0 * PI * speed_hz;
+    let (mut re, mut im) = (0.0, 0.0);
+    for (ti, xi) in t.iter().zip(x) {
+        re += xi * (w * ti).cos();
+        im -= xi * (w * ti).sin();
+    }
+    let n = t.len() as f64;
+    ((2.0 / n) * re.hypot(im), im.atan2(re))
 }

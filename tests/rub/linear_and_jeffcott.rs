@@ -22,20 +22,6 @@ use rubgen::solve::rub::{Integration, RubScenario, Start, Stator, simulate};
 use rubgen::solve::{Unbalance, unbalance_response};
 use std::f64::consts::PI;
 
-/// 1X complex amplitude of a signal sampled at `t` over whole revolutions:
-/// X = (2/N) Σ x e^{−iΩt} (exact for a pure 1X signal sampled uniformly over
-/// an integer number of periods).
-fn one_x(t: &[f64], x: &[f64], speed_hz: f64) -> (f64, f64) {
-    let w = 2.0 * PI * speed_hz;
-    let (mut re, mut im) = (0.0, 0.0);
-    for (ti, xi) in t.iter().zip(x) {
-        re += xi * (w * ti).cos();
-        im -= xi * (w * ti).sin();
-    }
-    let n = t.len() as f64;
-    ((2.0 / n) * re.hypot(im), im.atan2(re))
-}
-
 fn far_ring() -> Stator {
     Stator::RigidRing(RigidRing {
         stiffness_n_per_m: 1e7,

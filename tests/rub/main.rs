@@ -15,6 +15,7 @@ mod contact_state;
 mod continuation;
 mod eccentric_regimes;
 mod energy_balance;
+mod foundation;
 mod friction_regularisation;
 mod linear_and_jeffcott;
 mod paper_regimes;

@@ -183,6 +183,17 @@ impl Default for CasingParams {
 }
 
 impl CasingParams {
+    /// Mass of the whole shell, kg: ρ · 2π R_mid · t · L (R_mid the
+    /// mid-surface radius). On a frame the casing moves with it as one
+    /// rigid body to first order, so this is the frame's payload.
+    pub fn shell_mass_kg(&self) -> f64 {
+        self.material.density_kg_m3
+            * std::f64::consts::TAU
+            * self.mid_surface_radius_m()
+            * self.thickness_m
+            * self.length_m
+    }
+
     /// Parse a TOML table (keys as the field names) and validate it.
     pub fn from_toml_str(text: &str) -> Result<Self, CasingError> {
         let p: Self = toml::from_str(text).map_err(|e| match e.message() {

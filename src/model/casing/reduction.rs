@@ -68,6 +68,16 @@ pub struct ReducedCasing {
     pub rayleigh_beta_s: f64,
     /// Full-model DOF count (free DOFs) that was reduced.
     pub full_dofs: usize,
+    /// Inertial load of a rigid translation of the whole casing, in the
+    /// reduced coordinates: Tᵀ M r for the unit translations r in x
+    /// (column 0) and y (column 1) of every free DOF, T the reduction basis.
+    /// A casing whose flange moves with a frame at acceleration a obeys the
+    /// reduced equations relative to the flange with the extra load
+    /// −`base_load` · a (base excitation; Craig & Kurdila 2006, section 3.4).
+    pub base_load: Mat<f64>,
+    /// Mass of the free DOFs in a rigid translation, rᵀ M r, kg (the
+    /// clamped line's share of the consistent mass is not in it).
+    pub translating_mass_kg: f64,
 }
 
 impl ReducedCasing {
@@ -133,6 +143,9 @@ impl ReducedCasing {
         let n = model.mesh.n_circ;
         let angles: Vec<f64> = (0..n).map(|s| model.mesh.line_angle_rad(s)).collect();
         let t = ring_to_xy(&angles, lambdas.len());
+        let r = rigid_translations(&model, &numbering);
+        let (load, translating_mass_kg) = translation_load(&sys, &psi, &phi, &r);
+        let base_load = t.transpose() * &load;
         let mass = symmetrised((t.transpose() * &mass * &t).as_ref());
         let stiffness = symmetrised((t.transpose() * &stiffness * &t).as_ref());
         let (alpha, beta) = params.rayleigh_coefficients();
@@ -153,6 +166,8 @@ impl ReducedCasing {
             rayleigh_alpha_per_s: alpha,
             rayleigh_beta_s: beta,
             full_dofs: numbering.n_eq,
+            base_load,
+            translating_mass_kg,
         })
     }
 }
@@ -229,6 +244,56 @@ fn fixed_interface_modes(
         phi.col_mut(j).iter_mut().for_each(|x| *x *= scale);
     }
     Ok((phi, cols.into_iter().map(|c| c.0).collect()))
+}
+
+/// The unit rigid translations in x and y (columns) of every free DOF, in
+/// the equation numbering: at a node of the line at angle θ,
+/// (u_r, u_θ) = (cos θ, −sin θ) for x and (sin θ, cos θ) for y; the axial
+/// translation and the rotations stay zero.
+fn rigid_translations(model: &CasingModel, numbering: &Numbering) -> Mat<f64> {
+    let d = model.mesh.dofs_per_line();
+    let mut r = Mat::<f64>::zeros(numbering.n_eq, 2);
+    for (g, eq) in numbering.eq_of_dof.iter().enumerate() {
+        let Some(eq) = *eq else { continue };
+        let (line, k) = (g / d, (g % d) % 6);
+        let (sn, cs) = model.mesh.line_angle_rad(line).sin_cos();
+        let (x, y) = match k {
+            dof::UR => (cs, sn),
+            dof::UT => (-sn, cs),
+            _ => (0.0, 0.0),
+        };
+        r[(eq, 0)] = x;
+        r[(eq, 1)] = y;
+    }
+    r
+}
+
+/// Tᵀ M r in (ring r/θ, modal) coordinates, and the translating mass
+/// rᵀ M r (x direction), for the basis T = [[I, 0], [Ψ, Φ]] and the rigid
+/// translations `r` (ring rows first, as the split numbers them).
+fn translation_load(
+    sys: &SplitSystem,
+    psi: &Mat<f64>,
+    phi: &Mat<f64>,
+    r: &Mat<f64>,
+) -> (Mat<f64>, f64) {
+    let nb = sys.nb;
+    let (r_b, r_i) = (
+        r.submatrix(0, 0, nb, 2).to_owned(),
+        r.submatrix(nb, 0, sys.ni, 2).to_owned(),
+    );
+    // M r, split: (M r)_b = M_bb r_b + M_ibᵀ r_i, (M r)_i = M_ib r_b + M_ii r_i.
+    let mr_b = &sys.m_bb * &r_b + sys.m_ib.transpose() * &r_i;
+    let mr_i = &sys.m_ib * &r_b + sparse_times_dense(&sys.m_ii, r_i.as_ref());
+    let nq = phi.ncols();
+    let mut load = Mat::<f64>::zeros(nb + nq, 2);
+    load.submatrix_mut(0, 0, nb, 2)
+        .copy_from(&mr_b + psi.transpose() * &mr_i);
+    load.submatrix_mut(nb, 0, nq, 2)
+        .copy_from(phi.transpose() * &mr_i);
+    let mass: f64 = (0..nb).map(|i| r_b[(i, 0)] * mr_b[(i, 0)]).sum::<f64>()
+        + (0..sys.ni).map(|i| r_i[(i, 0)] * mr_i[(i, 0)]).sum::<f64>();
+    (load, mass)
 }
 
 /// Reduced (mass, stiffness) in (ring r/θ, modal) coordinates.

@@ -1,14 +1,31 @@
 //! Assembly of the global rotor matrices M, C, G, K.
 //!
-//! Global DOF `4·node + k` with k = 0..3 for (x, y, θx, θy). The equation of
+//! Global DOF `4·node + k` with k = 0..3 for (x, y, θx, θy), then (x, y) of
+//! each pedestal and of the frame ([`super::foundation`]). The equation of
 //! motion at spin speed Ω (rad/s) is
 //! `M q̈ + (C + Ω G) q̇ + K q = f(t)` (Friswell et al. 2010, eq. 5.2).
 //! Rigid supports are applied by removing the fixed DOFs
 //! ([`RotorMatrices::constrained`]).
 
 use super::structural_damping::modal_damping_matrix;
-use super::{Rotor, ShaftElement, StructuralDamping};
+use super::{Mount, Rotor, ShaftElement, StructuralDamping};
 use faer::Mat;
+
+/// Add a 2×2 spring (or damper) `k` between the DOFs `a` and the mount
+/// `b` (ground when `None`): [[k, −k], [−k, k]] on (a, b). The force on `a`
+/// is −k (u_a − u_b).
+fn link(m: &mut Mat<f64>, a: [usize; 2], b: Option<[usize; 2]>, k: [[f64; 2]; 2]) {
+    for r in 0..2 {
+        for s in 0..2 {
+            m[(a[r], a[s])] += k[r][s];
+            if let Some(b) = b {
+                m[(b[r], b[s])] += k[r][s];
+                m[(a[r], b[s])] -= k[r][s];
+                m[(b[r], a[s])] -= k[r][s];
+            }
+        }
+    }
+}
 
 /// Number of DOFs per shaft node: x, y, θx, θy.
 pub const DOFS_PER_NODE: usize = 4;
@@ -76,7 +93,7 @@ impl Rotor {
 
     /// Assemble the unconstrained global matrices (rigid supports not applied).
     pub fn assemble(&self) -> RotorMatrices {
-        let n = DOFS_PER_NODE * self.node_count();
+        let n = self.dof_count();
         let mut out = RotorMatrices {
             mass: Mat::zeros(n, n),
             damping: Mat::zeros(n, n),
@@ -119,14 +136,33 @@ impl Rotor {
             }
         }
         for bearing in &self.bearings {
-            let base = DOFS_PER_NODE * bearing.node;
+            let shaft = [
+                DOFS_PER_NODE * bearing.node,
+                DOFS_PER_NODE * bearing.node + 1,
+            ];
             let (k, c) = (bearing.stiffness_matrix(), bearing.damping_matrix());
-            for a in 0..2 {
-                for b in 0..2 {
-                    out.stiffness[(base + a, base + b)] += k[a][b];
-                    out.damping[(base + a, base + b)] += c[a][b];
-                }
-            }
+            let mount = self.bearing_mount(bearing).dofs();
+            link(&mut out.stiffness, shaft, mount, k);
+            link(&mut out.damping, shaft, mount, c);
+        }
+        let masses = self
+            .pedestals
+            .iter()
+            .enumerate()
+            .map(|(p, s)| (s, self.pedestal_x_dof(p), self.frame_mount()))
+            .chain(
+                self.frame
+                    .iter()
+                    .zip(self.frame_x_dof())
+                    .map(|(s, x)| (s, x, Mount::Ground)),
+            );
+        for (s, x, mount) in masses {
+            out.mass[(x, x)] += s.mass_kg;
+            out.mass[(x + 1, x + 1)] += s.mass_kg;
+            let k = [[s.kxx_n_per_m, 0.0], [0.0, s.kyy_n_per_m]];
+            let c = [[s.cxx_ns_per_m, 0.0], [0.0, s.cyy_ns_per_m]];
+            link(&mut out.stiffness, [x, x + 1], mount.dofs(), k);
+            link(&mut out.damping, [x, x + 1], mount.dofs(), c);
         }
         out
     }

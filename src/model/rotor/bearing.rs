@@ -1,4 +1,5 @@
-//! Linear bearing: springs and dampers between a shaft node and the ground.
+//! Linear bearing: springs and dampers between a shaft node and its mount
+//! (the ground, a pedestal or the frame; [`super::foundation`]).
 //!
 //! The bearing force on the shaft is f = −K_b [x, y]ᵀ − C_b [ẋ, ẏ]ᵀ with
 //! K_b = [[kxx, kxy], [kyx, kyy]] and C_b likewise (Friswell et al. 2010,
@@ -33,6 +34,10 @@ pub struct Bearing {
     /// Cross-coupled damping (y force per x velocity), N·s/m.
     #[serde(default)]
     pub cyx_ns_per_m: f64,
+    /// Index of the pedestal ([`super::Rotor::pedestals`]) the bearing sits
+    /// in; `None`: the frame when the rotor has one, otherwise the ground.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pedestal: Option<usize>,
 }
 
 impl Bearing {
@@ -49,6 +54,7 @@ impl Bearing {
             cyy_ns_per_m: c_ns_per_m,
             cxy_ns_per_m: 0.0,
             cyx_ns_per_m: 0.0,
+            pedestal: None,
         }
     }
 

@@ -97,6 +97,8 @@ impl Rotor {
                 Bearing::isotropic(3, BEARING_STIFFNESS_N_PER_M, BEARING_DAMPING_NS_PER_M),
             ],
             supports: vec![],
+            pedestals: vec![],
+            frame: None,
         }
     }
 }

@@ -24,13 +24,33 @@
 //! cxx_ns_per_m = 1000.0
 //! cyy_ns_per_m = 1000.0
 //!
+//! pedestal = 0           # optional: the bearing sits in pedestal 0
+//!
+//! [[pedestals]]         # optional bearing housings (point masses)
+//! mass_kg = 40.0
+//! kxx_n_per_m = 2e8     # to the frame, or to ground without a frame
+//! kyy_n_per_m = 2e8
+//! cxx_ns_per_m = 9000.0
+//! cyy_ns_per_m = 9000.0
+//!
+//! [frame]               # optional common frame; carries the pedestals,
+//! mass_kg = 150.0       # the bearings without a pedestal, and the casing
+//! kxx_n_per_m = 1e8
+//! kyy_n_per_m = 1e8
+//! cxx_ns_per_m = 12000.0
+//! cyy_ns_per_m = 12000.0
+//!
 //! [[supports]]          # optional rigid constraints (validation cases)
 //! node = 4
 //! fixed = ["x", "y"]
 //! ```
+//!
+//! Without pedestals and frame every bearing stands on rigid ground, as in
+//! the paper machine.
 
+use super::foundation::{Mount, SupportMass};
 use super::structural_damping::{MAX_ALPHA_PER_S, MAX_BETA_S, MAX_MODAL_RATIO};
-use super::{Bearing, Disk, RotorError, StructuralDamping};
+use super::{Bearing, DOFS_PER_NODE, Disk, RotorError, StructuralDamping};
 use crate::model::Material;
 use serde::{Deserialize, Serialize};
 
@@ -101,6 +121,13 @@ pub struct Rotor {
     /// Rigid constraints (for validation cases; real rotors use bearings).
     #[serde(default)]
     pub supports: Vec<Support>,
+    /// Bearing pedestals (housings): point masses the bearings sit in
+    /// ([`super::foundation`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pedestals: Vec<SupportMass>,
+    /// The common frame under the pedestals and the casing, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frame: Option<SupportMass>,
     /// Rayleigh damping of the shaft elements (default none).
     #[serde(default, skip_serializing_if = "StructuralDamping::is_none")]
     pub structural_damping: StructuralDamping,
@@ -131,6 +158,56 @@ impl Rotor {
     /// Number of shaft nodes (elements + 1).
     pub fn node_count(&self) -> usize {
         self.elements.len() + 1
+    }
+
+    /// Number of global DOFs: four per shaft node, then two (x, y) per
+    /// pedestal, then two for the frame.
+    pub fn dof_count(&self) -> usize {
+        DOFS_PER_NODE * self.node_count() + 2 * self.pedestals.len() + 2 * self.frame.iter().count()
+    }
+
+    /// Global x DOF of pedestal `p` (its y DOF is the next one).
+    pub fn pedestal_x_dof(&self, p: usize) -> usize {
+        DOFS_PER_NODE * self.node_count() + 2 * p
+    }
+
+    /// Global x DOF of the frame, if there is one.
+    pub fn frame_x_dof(&self) -> Option<usize> {
+        self.frame
+            .map(|_| DOFS_PER_NODE * self.node_count() + 2 * self.pedestals.len())
+    }
+
+    /// What the frame stands on or the casing is mounted on: the frame, or
+    /// the ground without one.
+    pub fn frame_mount(&self) -> Mount {
+        self.frame_x_dof()
+            .map_or(Mount::Ground, |x_dof| Mount::Mass { x_dof })
+    }
+
+    /// Where bearing `b` is attached: its pedestal, else the frame, else
+    /// the ground.
+    pub fn bearing_mount(&self, b: &Bearing) -> Mount {
+        match b.pedestal {
+            Some(p) => Mount::Mass {
+                x_dof: self.pedestal_x_dof(p),
+            },
+            None => self.frame_mount(),
+        }
+    }
+
+    /// True when something other than rigid ground carries the bearings.
+    pub fn has_foundation(&self) -> bool {
+        !self.pedestals.is_empty() || self.frame.is_some()
+    }
+
+    /// A copy whose frame also carries `mass_kg` (the casing mounted on it,
+    /// moving as a rigid body with the frame). No change without a frame.
+    pub fn with_frame_payload_kg(&self, mass_kg: f64) -> Rotor {
+        let mut r = self.clone();
+        if let Some(f) = &mut r.frame {
+            f.mass_kg += mass_kg;
+        }
+        r
     }
 
     /// Axial positions of the nodes in m, node 0 at z = 0.
@@ -183,6 +260,23 @@ impl Rotor {
         for (i, b) in self.bearings.iter().enumerate() {
             check_node(format!("bearings[{i}].node"), b.node)?;
             validate_bearing(i, b, &bad)?;
+            if let Some(p) = b.pedestal.filter(|&p| p >= self.pedestals.len()) {
+                return Err(RotorError::InvalidParameter {
+                    origin: origin.to_string(),
+                    key: format!("bearings[{i}].pedestal"),
+                    value: p.to_string(),
+                    allowed: match self.pedestals.len() {
+                        0 => "no pedestal: the rotor has no [[pedestals]]".to_string(),
+                        n => format!("a pedestal index in 0..={}", n - 1),
+                    },
+                });
+            }
+        }
+        for (i, p) in self.pedestals.iter().enumerate() {
+            validate_support_mass(&format!("pedestals[{i}]"), p, &bad)?;
+        }
+        if let Some(f) = &self.frame {
+            validate_support_mass("frame", f, &bad)?;
         }
         for (i, s) in self.supports.iter().enumerate() {
             check_node(format!("supports[{i}].node"), s.node)?;
@@ -278,6 +372,16 @@ fn validate_disk(i: usize, d: &Disk, bad: &Bad) -> Result<(), RotorError> {
         bad,
     )?;
     positive(format!("disks[{i}].radius_m"), d.radius_m, bad)
+}
+
+/// Mass and stiffness strictly positive (a mass on no spring would be a
+/// rigid-body mode), damping non-negative.
+fn validate_support_mass(key: &str, s: &SupportMass, bad: &Bad) -> Result<(), RotorError> {
+    positive(format!("{key}.mass_kg"), s.mass_kg, bad)?;
+    positive(format!("{key}.kxx_n_per_m"), s.kxx_n_per_m, bad)?;
+    positive(format!("{key}.kyy_n_per_m"), s.kyy_n_per_m, bad)?;
+    non_negative(format!("{key}.cxx_ns_per_m"), s.cxx_ns_per_m, bad)?;
+    non_negative(format!("{key}.cyy_ns_per_m"), s.cyy_ns_per_m, bad)
 }
 
 fn validate_bearing(i: usize, b: &Bearing, bad: &Bad) -> Result<(), RotorError> {

@@ -1,5 +1,6 @@
-//! The rotor: Timoshenko shaft elements, rigid disks, linear bearings, and
-//! their assembly into the global M, C, G, K matrices.
+//! The rotor: Timoshenko shaft elements, rigid disks, linear bearings, the
+//! optional pedestals and frame they stand on, and their assembly into the
+//! global M, C, G, K matrices.
 //!
 //! ```
 //! use rubgen::model::rotor::Rotor;
@@ -14,6 +15,7 @@ pub mod default_rotor;
 mod description;
 mod disk;
 mod error;
+pub mod foundation;
 mod shaft_element;
 pub mod structural_damping;
 
@@ -22,5 +24,6 @@ pub use bearing::Bearing;
 pub use description::{Dof, ElementSpec, Rotor, Support};
 pub use disk::Disk;
 pub use error::RotorError;
+pub use foundation::{Mount, SupportMass};
 pub use shaft_element::{ElementMatrix, ShaftElement, ShaftMatrices};
 pub use structural_damping::StructuralDamping;

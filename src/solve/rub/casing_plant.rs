@@ -61,6 +61,12 @@ pub struct CasingPlant {
     pub kept_modes: usize,
     /// Natural frequencies of the kept modes, Hz.
     pub kept_freqs_hz: Vec<f64>,
+    /// Modal participation of each kept mode in a rigid translation of the
+    /// casing, Γ_k = φ_kᵀ Tᵀ M r (x, y), kg^½: the mode's load per unit
+    /// frame acceleration is −Γ_k · a.
+    base_participation: Vec<[f64; 2]>,
+    /// Per kept mode, ∂(modal displacement, velocity)_end/∂(modal force)_end.
+    end_gains: [Vec<f64>; 2],
 }
 
 /// The kept modes' displacements and velocities at one instant (computed
@@ -175,7 +181,74 @@ impl CasingPlant {
             nodes,
             kept_modes: nk,
             kept_freqs_hz: freqs,
+            base_participation: kept
+                .iter()
+                .map(|&k| {
+                    std::array::from_fn(|c| {
+                        (0..casing.n_dofs())
+                            .map(|r| phi[(r, k)] * casing.base_load[(r, c)])
+                            .sum()
+                    })
+                })
+                .collect(),
+            end_gains: [gain_u, gain_v],
         })
+    }
+
+    /// The modal loads of a frame acceleration `a_m_per_s2` on a casing
+    /// mounted on it: −Γ_k · a for each kept mode (base excitation, the
+    /// casing's equations being relative to its flange).
+    pub fn frame_modal_forces(&self, a_m_per_s2: [f64; 2]) -> Vec<f64> {
+        self.base_participation
+            .iter()
+            .map(|g| -(g[0] * a_m_per_s2[0] + g[1] * a_m_per_s2[1]))
+            .collect()
+    }
+
+    /// Mount the casing on a frame whose end-of-step acceleration responds
+    /// to the end-of-step rub force on the disk F (= Σ_j x_j, the nodes'
+    /// forces on the disk) as ∂a/∂F = `sensitivity`: every ring node's end
+    /// displacement and velocity then also respond to every node's force,
+    /// through the modal loads −Γ_k ∂a/∂F Σ_j x_j, and the end sensitivities
+    /// of the contact solve carry that path exactly. (The truncated modes'
+    /// static response to the frame's acceleration is left out: it is of
+    /// the order of a/ω_cut², below a micrometre at the accelerations of
+    /// these runs.)
+    pub fn mount_on_frame(&mut self, sensitivity: [[f64; 2]; 2]) {
+        let (nb, nk) = (2 * self.nodes, self.kept_modes);
+        // ∂(modal force k)/∂F_b = −Σ_c Γ_k,c ∂a_c/∂F_b; the ring feels
+        // −x, so ∂u/∂(ring force) picks up the opposite sign.
+        let modal: Vec<[f64; 2]> = self
+            .base_participation
+            .iter()
+            .map(|g| std::array::from_fn(|b| g[0] * sensitivity[0][b] + g[1] * sensitivity[1][b]))
+            .collect();
+        for (matrix, gains) in [
+            (&mut self.end_displacement, &self.end_gains[0]),
+            (&mut self.end_velocity, &self.end_gains[1]),
+        ] {
+            for r in 0..nb {
+                let shape = &self.shapes[r * nk..(r + 1) * nk];
+                let h: [f64; 2] = std::array::from_fn(|b| {
+                    shape
+                        .iter()
+                        .zip(gains)
+                        .zip(&modal)
+                        .map(|((p, g), m)| p * g * m[b])
+                        .sum()
+                });
+                for (j, v) in matrix[r * nb..(r + 1) * nb].iter_mut().enumerate() {
+                    *v += h[j % 2];
+                }
+            }
+        }
+        let row_sum_max = |m: &[f64]| {
+            m.chunks_exact(nb)
+                .map(|row| row.iter().map(|v| v.abs()).sum::<f64>())
+                .fold(0.0, f64::max)
+        };
+        self.end_velocity_row_sum_max = row_sum_max(&self.end_velocity);
+        self.end_displacement_row_sum_max = row_sum_max(&self.end_displacement);
     }
 
     /// The casing at rest.

@@ -32,6 +32,14 @@ pub struct History {
     pub penetration_m: Vec<f64>,
     /// Number of casing nodes in contact (0/1 for the rigid ring).
     pub nodes_in_contact: Vec<u32>,
+    /// The frame's absolute displacement x, m (zero on rigid ground; the
+    /// disk and the casing columns are then absolute as well).
+    pub frame_x_m: Vec<f64>,
+    /// The frame's absolute displacement y, m.
+    pub frame_y_m: Vec<f64>,
+    /// Absolute displacement of the first two bearings' housings (their
+    /// pedestals, or the frame), x and y, m; zero on rigid ground.
+    pub housing_m: [[Vec<f64>; 2]; 2],
 }
 
 /// One row of [`History`].
@@ -39,9 +47,11 @@ pub struct History {
 pub struct Sample {
     /// Time, s.
     pub time_s: f64,
-    /// Disk (x, y, vx, vy).
+    /// Disk (x, y, vx, vy), relative to the frame that carries the stator
+    /// (absolute on rigid ground).
     pub disk: [f64; 4],
-    /// Casing probe (x, y), m.
+    /// Casing probe (x, y), m, absolute: the frame's motion plus the
+    /// casing's own.
     pub casing_m: [f64; 2],
     /// Rub force on the disk, N.
     pub rub_n: [f64; 2],
@@ -53,6 +63,28 @@ pub struct Sample {
     pub penetration_m: f64,
     /// Nodes in contact.
     pub nodes_in_contact: u32,
+    /// The frame's displacement, m.
+    pub frame_m: [f64; 2],
+    /// The first two bearings' housing displacements, m.
+    pub housings_m: [[f64; 2]; 2],
+}
+
+impl Sample {
+    /// The sample on the foundation `motion`: its frame and housing
+    /// displacements recorded, and the casing probe made absolute by the
+    /// frame's displacement (no change on rigid ground, `None`).
+    pub fn on_foundation(mut self, motion: Option<&crate::solve::rub::FoundationMotion>) -> Self {
+        let Some(m) = motion else { return self };
+        self.frame_m = m.frame_m;
+        self.casing_m = [
+            self.casing_m[0] + m.frame_m[0],
+            self.casing_m[1] + m.frame_m[1],
+        ];
+        for (h, v) in self.housings_m.iter_mut().zip(&m.housings_m) {
+            *h = *v;
+        }
+        self
+    }
 }
 
 impl History {
@@ -73,6 +105,11 @@ impl History {
             unbalance_fy_n: Vec::with_capacity(samples),
             penetration_m: Vec::with_capacity(samples),
             nodes_in_contact: Vec::with_capacity(samples),
+            frame_x_m: Vec::with_capacity(samples),
+            frame_y_m: Vec::with_capacity(samples),
+            housing_m: std::array::from_fn(|_| {
+                std::array::from_fn(|_| Vec::with_capacity(samples))
+            }),
         }
     }
 
@@ -92,6 +129,12 @@ impl History {
         self.unbalance_fy_n.push(s.unbalance_n[1]);
         self.penetration_m.push(s.penetration_m);
         self.nodes_in_contact.push(s.nodes_in_contact);
+        self.frame_x_m.push(s.frame_m[0]);
+        self.frame_y_m.push(s.frame_m[1]);
+        for (columns, h) in self.housing_m.iter_mut().zip(&s.housings_m) {
+            columns[0].push(h[0]);
+            columns[1].push(h[1]);
+        }
     }
 
     /// Number of samples.

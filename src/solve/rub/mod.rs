@@ -41,7 +41,7 @@ pub use ground_truth::{GroundTruth, WHIRL_DIRECTION_SHARE, WhirlDirection, groun
 pub use history::{History, Sample};
 pub use periodicity::Periodicity;
 pub use regime::Regime;
-pub use rotor_plant::RotorPlant;
+pub use rotor_plant::{FoundationMotion, RotorPlant};
 pub use rub_class::{RubClass, RubSeverity};
 pub use run::{RubRun, RunStats, simulate, simulate_from};
 pub use scenario::{

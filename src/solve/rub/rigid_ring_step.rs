@@ -86,7 +86,11 @@ pub(super) fn run(
     let mut state = plant.run_state(&initial, contact.force_n);
     let mut rec = Recorder::new(
         scenario,
-        &sample(ring, 0.0, &y0, &contact, plant.unbalance_force(0.0)),
+        &sample(ring, 0.0, &y0, &contact, plant.unbalance_force(0.0)).on_foundation(
+            plant
+                .foundation_motion(&state, contact.force_n, 0.0)
+                .as_ref(),
+        ),
     );
     let force_scale = (plant.unbalance_force_n + law.stiffness_n_per_m * law.clearance_m).max(1.0);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
@@ -119,7 +123,9 @@ pub(super) fn run(
         contact = ring_force(ring, &y, spin, disk_radius_m);
         // Use the solved force (consistent with the state to the tolerance).
         contact.force_n = f;
-        if rec.accept(&sample(ring, t1, &y, &contact, plant.unbalance_force(t1)))? {
+        let s = sample(ring, t1, &y, &contact, plant.unbalance_force(t1))
+            .on_foundation(plant.foundation_motion(&state, f, t1).as_ref());
+        if rec.accept(&s)? {
             break;
         }
     }
@@ -134,7 +140,8 @@ pub(super) fn run(
 
 /// The ring moves with the contact: its support deflects by the
 /// penetration along the contact normal; that is the rigid model's
-/// "casing" signal.
+/// "casing" signal (relative to the frame that carries the ring, made
+/// absolute by [`Sample::on_foundation`]).
 fn sample(ring: &Ring, t: f64, y: &DiskState, c: &RingContact, unbalance: [f64; 2]) -> Sample {
     let centre = ring.centre_m;
     let (dx, dy) = (y[0] - centre[0], y[1] - centre[1]);
@@ -153,5 +160,6 @@ fn sample(ring: &Ring, t: f64, y: &DiskState, c: &RingContact, unbalance: [f64; 
         unbalance_n: unbalance,
         penetration_m: c.penetration_m,
         nodes_in_contact: u32::from(c.normal_n > 0.0),
+        ..Sample::default()
     }
 }

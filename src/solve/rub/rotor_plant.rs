@@ -10,13 +10,25 @@
 //! M e^{−iΩt}) per output, added when the disk is read. A ramped
 //! unbalance ([`UnbalanceRamp`]) enters as the force it withholds,
 //! (s(t) − 1)·U Ω² e^{i(Ωt+φ)}, added to the rub force on the disk.
+//!
+//! **On a frame.** When the rotor has a frame ([`Rotor::frame`]), the
+//! stator is mounted on it: the rub force acts on the disk and its reaction
+//! on the frame (the stator's rigid-body inertia is part of the frame's
+//! mass), and the plant's disk outputs are the disk *relative to the
+//! frame* — what the contact law needs, and what a proximity probe mounted
+//! on the casing reads. The unbalance and the ramp's withheld force then
+//! enter through inputs of their own, on the disk alone. The frame's and
+//! pedestals' absolute motion and the frame's acceleration are read with
+//! [`OutputTap`]s ([`Foundation`]).
 
 use super::error::RubError;
 use super::scenario::RubScenario;
 use super::unbalance_ramp::UnbalanceRamp;
 use crate::model::rotor::{DOFS_PER_NODE, Rotor};
-use crate::solve::modal::{Measured, rotor_first_order};
-use crate::solve::propagator::{ChainedState, ChainedStep, ModalState, Propagator, SinusoidDrive};
+use crate::solve::modal::{Measured, rotor_first_order_combined};
+use crate::solve::propagator::{
+    ChainedState, ChainedStep, ModalState, OutputTap, Propagator, SinusoidDrive,
+};
 use faer::c64;
 
 /// Disk position and velocity (x, y, vx, vy).
@@ -47,6 +59,60 @@ pub struct RotorPlant {
     /// The unbalance's start ramp, if any (full unbalance throughout when
     /// `None`).
     ramp: Option<UnbalanceRamp>,
+    /// The pedestals and frame, when the rotor stands on them.
+    foundation: Option<Foundation>,
+}
+
+/// Linear steady-state phasors (P, M) of one output: y = Re(P e^{iΩt} + M e^{−iΩt}).
+type Phasors = (c64, c64);
+
+/// The outputs of a rotor on a foundation beyond the disk's.
+#[derive(Debug, Clone)]
+struct Foundation {
+    /// Input columns of the unbalance on the disk alone (the rub inputs
+    /// 0, 1 carry the reaction on the frame).
+    separate_unbalance: bool,
+    /// End-of-step output rows x, y, vx, vy per unit withheld force at the
+    /// start (`start`) and end (`end`) of a step, when the unbalance has
+    /// inputs of its own.
+    withheld_start: [[f64; 2]; 4],
+    withheld_end: [[f64; 2]; 4],
+    /// Absolute displacement rows: the frame's (x, y) if any, then each
+    /// pedestal's (x, y).
+    displacement: OutputTap,
+    displacement_steady: Vec<Phasors>,
+    /// The frame's acceleration (x, y), if there is a frame.
+    acceleration: Option<FrameAcceleration>,
+    has_frame: bool,
+    /// The displacement pair of each bearing's housing (its pedestal, or the
+    /// frame), `None` for a bearing on the ground.
+    housing_pairs: Vec<Option<usize>>,
+    /// ∂(displacement rows)_end / ∂(unbalance inputs)_end.
+    displacement_unbalance_end: Vec<[f64; 2]>,
+}
+
+/// The frame's acceleration as a tap of its velocity rows.
+#[derive(Debug, Clone)]
+struct FrameAcceleration {
+    tap: OutputTap,
+    steady: [Phasors; 2],
+    /// ∂a_end/∂(rub force on the disk)_end: through the state and the
+    /// direct feedthrough (the reaction acting on the frame's mass).
+    rub_sensitivity: [[f64; 2]; 2],
+    /// ∂a_end/∂(withheld unbalance force)_end, likewise.
+    unbalance_sensitivity: [[f64; 2]; 2],
+}
+
+/// The absolute motion of the foundation at one instant, m.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FoundationMotion {
+    /// The frame's displacement (zero without a frame).
+    pub frame_m: [f64; 2],
+    /// Each pedestal's displacement.
+    pub pedestals_m: Vec<[f64; 2]>,
+    /// Each bearing's housing displacement: its pedestal's, or the frame's
+    /// (zero on the ground).
+    pub housings_m: Vec<[f64; 2]>,
 }
 
 impl RotorPlant {
@@ -62,20 +128,51 @@ impl RotorPlant {
     ) -> Result<Self, RubError> {
         let matrices = rotor.matrices();
         let (dx, dy) = (DOFS_PER_NODE * disk_node, DOFS_PER_NODE * disk_node + 1);
-        let outputs = [
-            (dx, Measured::Displacement),
-            (dy, Measured::Displacement),
-            (dx, Measured::Velocity),
-            (dy, Measured::Velocity),
+        let frame = rotor.frame_x_dof();
+        // The disk relative to the frame (to the ground without a frame),
+        // and the rub force on the disk with its reaction on the frame.
+        let relative = |disk_dof: usize, axis: usize| -> Vec<(usize, f64)> {
+            let mut p = vec![(disk_dof, 1.0)];
+            p.extend(frame.map(|f| (f + axis, -1.0)));
+            p
+        };
+        let (rel_x, rel_y) = (relative(dx, 0), relative(dy, 1));
+        let mut inputs = vec![rel_x.clone(), rel_y.clone()];
+        if frame.is_some() {
+            inputs.extend([vec![(dx, 1.0)], vec![(dy, 1.0)]]);
+        }
+        let mut outputs = vec![
+            (rel_x.clone(), Measured::Displacement),
+            (rel_y.clone(), Measured::Displacement),
+            (rel_x, Measured::Velocity),
+            (rel_y, Measured::Velocity),
         ];
-        let sys = rotor_first_order(&matrices, speed_hz, &[dx, dy], &outputs)?;
+        let mounts: Vec<usize> = frame
+            .into_iter()
+            .chain((0..rotor.pedestals.len()).map(|p| rotor.pedestal_x_dof(p)))
+            .collect();
+        for &m in &mounts {
+            outputs.push((vec![(m, 1.0)], Measured::Displacement));
+            outputs.push((vec![(m + 1, 1.0)], Measured::Displacement));
+        }
+        if let Some(f) = frame {
+            outputs.push((vec![(f, 1.0)], Measured::Velocity));
+            outputs.push((vec![(f + 1, 1.0)], Measured::Velocity));
+        }
+        let sys = rotor_first_order_combined(&matrices, speed_hz, &inputs, &outputs)?;
         let propagator = Propagator::new(&sys.a, &sys.b, &sys.c, dt_s)?;
         let chained = propagator
             .chained()
-            .expect("the rotor system has two inputs and four outputs");
+            .expect("the rotor system has at least two inputs and four outputs");
         let omega = 2.0 * std::f64::consts::PI * speed_hz;
         let f = c64::from_polar(unbalance_kgm * omega * omega, unbalance_phase_rad);
-        let unbalance = propagator.sinusoid(&[f, f * c64::new(0.0, -1.0)], omega);
+        let zero = c64::new(0.0, 0.0);
+        let unbalance_inputs = if frame.is_some() {
+            vec![zero, zero, f, f * c64::new(0.0, -1.0)]
+        } else {
+            vec![f, f * c64::new(0.0, -1.0)]
+        };
+        let unbalance = propagator.sinusoid(&unbalance_inputs, omega);
         let steady_outputs =
             std::array::from_fn(|r| propagator.sinusoid_output_phasors(&unbalance, r));
         let mut end_sensitivity = [[0.0; 2]; 4];
@@ -84,6 +181,27 @@ impl RotorPlant {
                 *v = propagator.end_sensitivity(row, col);
             }
         }
+        let has_frame = frame.is_some();
+        let housing_pairs = rotor
+            .bearings
+            .iter()
+            .map(|b| match (b.pedestal, has_frame) {
+                (Some(p), _) => Some(p + usize::from(has_frame)),
+                (None, true) => Some(0),
+                (None, false) => None,
+            })
+            .collect();
+        let foundation = rotor.has_foundation().then(|| Foundation {
+            housing_pairs,
+            ..foundation_taps(
+                &propagator,
+                &sys,
+                &unbalance,
+                omega,
+                mounts.len(),
+                has_frame,
+            )
+        });
         Ok(RotorPlant {
             propagator,
             chained,
@@ -96,14 +214,20 @@ impl RotorPlant {
             unbalance_kgm,
             unbalance_phase_rad,
             ramp: None,
+            foundation,
         })
     }
 
     /// The plant of `scenario`: its rotor, rubbing disk, speed, unbalance
-    /// and step.
+    /// and step. On a frame, the flexible casing's shell mass rides on the
+    /// frame ([`Rotor::with_frame_payload_kg`]); the rigid ring is massless.
     pub fn of(scenario: &RubScenario) -> Result<Self, RubError> {
+        let payload_kg = match &scenario.stator {
+            super::scenario::Stator::FlexibleCasing(c) => c.params.shell_mass_kg(),
+            super::scenario::Stator::RigidRing(_) => 0.0,
+        };
         RotorPlant::new(
-            &scenario.rotor,
+            &scenario.rotor.with_frame_payload_kg(payload_kg),
             scenario.disk_node,
             scenario.speed_hz,
             scenario.unbalance_kgm,
@@ -145,9 +269,21 @@ impl RotorPlant {
         [k * f[0], k * f[1]]
     }
 
-    /// `f` plus the withheld force at `t_s`: the disk's whole non-linear
-    /// input besides the steady unbalance.
+    /// True when the unbalance (and so the withheld force) has inputs of
+    /// its own, apart from the rub force (a rotor on a frame).
+    fn separate_unbalance(&self) -> bool {
+        self.foundation
+            .as_ref()
+            .is_some_and(|f| f.separate_unbalance)
+    }
+
+    /// The input of the rub columns at `t_s`: `f`, plus the withheld force
+    /// when it shares them (no frame): the disk's whole non-linear input
+    /// besides the steady unbalance.
     fn with_withheld(&self, f: [f64; 2], t_s: f64) -> [f64; 2] {
+        if self.separate_unbalance() {
+            return f;
+        }
         let w = self.withheld(t_s);
         [f[0] + w[0], f[1] + w[1]]
     }
@@ -196,12 +332,108 @@ impl RotorPlant {
         let t1_s = t0_s + self.step_s();
         let deviation = self.chained.advance(state, self.with_withheld(f, t0_s));
         let mut y = self.linear_disk_at(self.phasor(t1_s));
-        let w = self.withheld(t1_s);
+        let w1 = self.withheld(t1_s);
+        if let Some(fd) = self.foundation.as_ref().filter(|f| f.separate_unbalance) {
+            // The withheld force, known at both ends, enters the kept state
+            // whole (it is not deferred like the rub force).
+            let w0 = self.withheld(t0_s);
+            for (v, (d, (s0, s1))) in y.iter_mut().zip(
+                deviation
+                    .iter()
+                    .zip(fd.withheld_start.iter().zip(&fd.withheld_end)),
+            ) {
+                *v += d + s0[0] * w0[0] + s0[1] * w0[1] + s1[0] * w1[0] + s1[1] * w1[1];
+            }
+            for (col, (a, b)) in [(2, (w0[0], w1[0])), (3, (w0[1], w1[1]))] {
+                self.propagator.add_known_input(state, col, a, b);
+            }
+            return y;
+        }
         for (row, (v, d)) in y.iter_mut().zip(deviation).enumerate() {
             let s = &self.end_sensitivity[row];
-            *v += d + s[0] * w[0] + s[1] * w[1];
+            *v += d + s[0] * w1[0] + s[1] * w1[1];
         }
         y
+    }
+
+    /// The foundation's absolute displacement at the end of the step just
+    /// advanced (`state` after [`Self::advance`] to `t1_s`) whose end rub
+    /// force is `f`. `None` when the rotor stands on rigid ground.
+    pub fn foundation_motion(
+        &self,
+        state: &ChainedState,
+        f: [f64; 2],
+        t1_s: f64,
+    ) -> Option<FoundationMotion> {
+        let fd = self.foundation.as_ref()?;
+        let p = self.phasor(t1_s);
+        let w = self.withheld(t1_s);
+        let u = self.with_withheld(f, t1_s);
+        let raw = fd.displacement.read(state);
+        let rows: Vec<f64> = raw
+            .iter()
+            .enumerate()
+            .map(|(r, v)| {
+                let (plus, minus) = fd.displacement_steady[r];
+                let s = |c: usize| fd.displacement.end_sensitivity(r, c);
+                let mut y = v + (plus * p + minus * p.conj()).re + s(0) * u[0] + s(1) * u[1];
+                if fd.separate_unbalance {
+                    let su = fd.displacement_unbalance_end[r];
+                    y += su[0] * w[0] + su[1] * w[1];
+                }
+                y
+            })
+            .collect();
+        let pairs: Vec<[f64; 2]> = rows.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
+        let (frame_m, pedestals_m) = if fd.has_frame {
+            (pairs[0], pairs[1..].to_vec())
+        } else {
+            ([0.0; 2], pairs.clone())
+        };
+        let housings_m = fd
+            .housing_pairs
+            .iter()
+            .map(|h| h.map_or([0.0; 2], |i| pairs[i]))
+            .collect();
+        Some(FoundationMotion {
+            frame_m,
+            pedestals_m,
+            housings_m,
+        })
+    }
+
+    /// The frame's acceleration at the end of the step just advanced
+    /// (`state` after [`Self::advance`] to `t1_s`), free of the end rub
+    /// force, m/s²; add [`Self::frame_acceleration_sensitivity`] times the
+    /// end rub force on the disk. `None` without a frame.
+    pub fn frame_acceleration_prediction(
+        &self,
+        state: &ChainedState,
+        t1_s: f64,
+    ) -> Option<[f64; 2]> {
+        let fd = self.foundation.as_ref()?;
+        let acc = fd.acceleration.as_ref()?;
+        let p = self.phasor(t1_s);
+        let w = self.withheld(t1_s);
+        let raw = acc.tap.read(state);
+        Some(std::array::from_fn(|r| {
+            let (plus, minus) = acc.steady[r];
+            let su = acc.unbalance_sensitivity[r];
+            raw[r] + (plus * p + minus * p.conj()).re + su[0] * w[0] + su[1] * w[1]
+        }))
+    }
+
+    /// ∂(frame acceleration)_end/∂(rub force on the disk)_end, (m/s²)/N:
+    /// the reaction on the frame's mass, directly, and through the state
+    /// over the step. `None` without a frame.
+    pub fn frame_acceleration_sensitivity(&self) -> Option<[[f64; 2]; 2]> {
+        Some(
+            self.foundation
+                .as_ref()?
+                .acceleration
+                .as_ref()?
+                .rub_sensitivity,
+        )
     }
 
     /// The rotor's own state z (see [`Propagator::system_state`]: the
@@ -269,5 +501,79 @@ impl RotorPlant {
     /// The step, s.
     pub fn step_s(&self) -> f64 {
         self.propagator.step_s()
+    }
+}
+
+/// The foundation's taps of a plant whose outputs are the disk's four, the
+/// `mounts` (x, y) displacement pairs, then the frame's velocity pair when
+/// `has_frame`.
+fn foundation_taps(
+    propagator: &Propagator,
+    sys: &crate::solve::modal::FirstOrderSystem,
+    unbalance: &SinusoidDrive,
+    omega: f64,
+    mounts: usize,
+    has_frame: bool,
+) -> Foundation {
+    let rows: Vec<usize> = (4..4 + 2 * mounts).collect();
+    let displacement = propagator.tap(&rows, false);
+    let displacement_steady = rows
+        .iter()
+        .map(|&r| propagator.sinusoid_output_phasors(unbalance, r))
+        .collect();
+    let unbalance_cols = |r: usize, f: &dyn Fn(usize, usize) -> f64| -> [f64; 2] {
+        if has_frame {
+            [f(r, 2), f(r, 3)]
+        } else {
+            [0.0; 2]
+        }
+    };
+    let displacement_unbalance_end = rows
+        .iter()
+        .map(|&r| unbalance_cols(r, &|r, c| propagator.end_sensitivity(r, c)))
+        .collect();
+    let withheld_start =
+        std::array::from_fn(|r| unbalance_cols(r, &|r, c| propagator.start_sensitivity(r, c)));
+    let withheld_end =
+        std::array::from_fn(|r| unbalance_cols(r, &|r, c| propagator.end_sensitivity(r, c)));
+    let acceleration = has_frame.then(|| {
+        let v_rows = [4 + 2 * mounts, 5 + 2 * mounts];
+        let tap = propagator.tap(&v_rows, true);
+        let i_omega = c64::new(0.0, omega);
+        let steady = v_rows.map(|r| {
+            let (plus, minus) = propagator.sinusoid_output_phasors(unbalance, r);
+            (i_omega * plus, -i_omega * minus)
+        });
+        // Direct feedthrough D = C_v B: the input's own acceleration of
+        // the frame's mass.
+        let feedthrough = |row: usize, col: usize| -> f64 {
+            (0..sys.b.nrows())
+                .map(|i| sys.c[(row, i)] * sys.b[(i, col)])
+                .sum()
+        };
+        let sens = |cols: [usize; 2]| -> [[f64; 2]; 2] {
+            std::array::from_fn(|r| {
+                std::array::from_fn(|j| {
+                    tap.end_sensitivity(r, cols[j]) + feedthrough(v_rows[r], cols[j])
+                })
+            })
+        };
+        FrameAcceleration {
+            rub_sensitivity: sens([0, 1]),
+            unbalance_sensitivity: sens([2, 3]),
+            tap,
+            steady,
+        }
+    });
+    Foundation {
+        separate_unbalance: has_frame,
+        withheld_start,
+        withheld_end,
+        displacement,
+        displacement_steady,
+        acceleration,
+        has_frame,
+        housing_pairs: Vec::new(),
+        displacement_unbalance_end,
     }
 }

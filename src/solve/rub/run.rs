@@ -114,12 +114,15 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
         }
         Stator::FlexibleCasing(c) => {
             let reduced = reduced_casing(&c.params)?;
-            let casing = CasingPlant::new(
+            let mut casing = CasingPlant::new(
                 &reduced,
                 c.solver_cutoff_hz,
                 c.geometry.centre_m(),
                 scenario.integration.dt_s,
             )?;
+            if let Some(s) = plant.frame_acceleration_sensitivity() {
+                casing.mount_on_frame(s);
+            }
             let stator_start = match from.map(|e| &e.stator) {
                 Some(continuation::StatorEnd::FlexibleCasing {
                     casing: state,

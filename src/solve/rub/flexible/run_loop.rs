@@ -7,7 +7,7 @@ use super::contact_state::{ContactState, contact_state_of};
 use super::residual::Step;
 use super::search::{Contacts, solve_contacts};
 use super::set_newton::SolveReport;
-use crate::solve::propagator::ModalState;
+use crate::solve::propagator::{ChainedState, ModalState};
 use crate::solve::rub::casing_plant::CasingPlant;
 use crate::solve::rub::continuation::RunEnd;
 use crate::solve::rub::continuation::StatorEnd;
@@ -64,12 +64,18 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
     let force_scale = (rotor.unbalance_force_n
         + stator.contact_stiffness_n_per_m * scenario.breach_penetration_m)
         .max(1.0);
-    let initial = initial_sample(&step, &state_c, &initial, &contacts);
+    let initial = initial_sample(&step, &state_c, &state_r, &initial, &contacts);
     let mut rec = Recorder::new(scenario, &initial);
     let max_steps = (scenario.integration.max_duration_s / dt).ceil() as usize;
     let mut cache = StepCache::default();
     let mut before: Contacts = Vec::new(); // the contacts of the step before
-    let mut modal_forces = casing.modal_forces(&contacts); // of `contacts`
+    // The modal forces at the start of the next step: of `contacts`, plus
+    // the frame's acceleration on a casing mounted on a frame.
+    let frame = rotor.frame_acceleration_sensitivity();
+    let mut modal_forces = casing.modal_forces(&contacts);
+    if let Some(a) = frame_acceleration(rotor, &state_r, &contacts, 0.0) {
+        add(&mut modal_forces, &casing.frame_modal_forces(a));
+    }
     let mut t_end = 0.0;
     for k in 0..max_steps {
         let t0 = k as f64 * dt;
@@ -77,6 +83,13 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
         t_end = t1;
         let pred = rotor.advance(&mut state_r, total_on_disk(&contacts), t0);
         casing.predict(&mut state_c, &modal_forces);
+        // On a frame: the end-of-step load of its predicted acceleration
+        // (the part the end rub force adds is in the end sensitivities,
+        // [`CasingPlant::mount_on_frame`], and enters below).
+        let frame_pred = rotor.frame_acceleration_prediction(&state_r, t1);
+        if let Some(a) = frame_pred {
+            casing.add_end_forces(&mut state_c, &casing.frame_modal_forces(a));
+        }
         let (solved, report, contact) = solve_contacts(
             &step,
             &state_c,
@@ -90,13 +103,31 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
         tally(&mut rec.stats, &report);
         contacts = solved;
         modal_forces = casing.modal_forces(&contacts);
-        casing.add_end_forces(&mut state_c, &modal_forces);
+        let f_end = total_on_disk(&contacts);
+        if let (Some(s), Some(a)) = (frame, frame_pred) {
+            // The end rub force's share of the frame's acceleration, then
+            // the whole end acceleration's load for the next step's start.
+            let da = [
+                s[0][0] * f_end[0] + s[0][1] * f_end[1],
+                s[1][0] * f_end[0] + s[1][1] * f_end[1],
+            ];
+            let mut end = modal_forces.clone();
+            add(&mut end, &casing.frame_modal_forces(da));
+            casing.add_end_forces(&mut state_c, &end);
+            add(
+                &mut modal_forces,
+                &casing.frame_modal_forces([a[0] + da[0], a[1] + da[1]]),
+            );
+        } else {
+            casing.add_end_forces(&mut state_c, &modal_forces);
+        }
         // The end state: the prediction plus the end force's exact effect.
-        let y = step.disk_with(&pred, total_on_disk(&contacts));
+        let y = step.disk_with(&pred, f_end);
         let sample = Sample {
             unbalance_n: rotor.unbalance_force(t1),
             ..record(&step, &state_c, t1, &y, &contacts, contact)
-        };
+        }
+        .on_foundation(rotor.foundation_motion(&state_r, f_end, t1).as_ref());
         if rec.accept(&sample)? {
             break;
         }
@@ -120,6 +151,7 @@ pub(in crate::solve::rub) fn run(run: FlexibleRun) -> Result<RubRun, RubError> {
 fn initial_sample(
     step: &Step,
     state_c: &ModalState,
+    state_r: &ChainedState,
     initial: &ModalState,
     contacts: &[(usize, [f64; 2])],
 ) -> Sample {
@@ -135,6 +167,32 @@ fn initial_sample(
             contact_state_of(step, state_c, &y0, contacts),
         )
     }
+    .on_foundation(
+        step.rotor
+            .foundation_motion(state_r, total_on_disk(contacts), 0.0)
+            .as_ref(),
+    )
+}
+
+/// The frame's acceleration in the run state `state_r` whose step ended
+/// with `contacts` at `t_s` (`None` without a frame).
+fn frame_acceleration(
+    rotor: &RotorPlant,
+    state_r: &ChainedState,
+    contacts: &[(usize, [f64; 2])],
+    t_s: f64,
+) -> Option<[f64; 2]> {
+    let a = rotor.frame_acceleration_prediction(state_r, t_s)?;
+    let s = rotor.frame_acceleration_sensitivity()?;
+    let f = total_on_disk(contacts);
+    Some(std::array::from_fn(|r| {
+        a[r] + s[r][0] * f[0] + s[r][1] * f[1]
+    }))
+}
+
+/// a += b, element by element.
+fn add(a: &mut [f64], b: &[f64]) {
+    a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
 }
 
 /// Add a step's Newton work `report` to the run's diagnostics.
@@ -179,5 +237,6 @@ fn record(
         unbalance_n: [0.0, 0.0],
         penetration_m: state.penetration_m,
         nodes_in_contact: contacts.len() as u32,
+        ..Sample::default()
     }
 }
