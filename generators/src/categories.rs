@@ -25,6 +25,20 @@ pub enum BoundaryCondition {
     SimplySupported,
 }
 
+/// What the bearings and the stator stand on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Mounting {
+    /// Bearings and stator on rigid ground (the paper machine): out of
+    /// contact the casing does not move.
+    #[default]
+    RigidGround,
+    /// Each bearing in a pedestal, both pedestals and the stator on one
+    /// frame, the frame on springs to the ground: the casing carries the
+    /// vibration the frame transmits.
+    PedestalsOnFrame,
+}
+
 /// Plain random or Latin-hypercube sampling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -65,6 +79,16 @@ impl Model {
         match self {
             Model::Flexible => "flexible",
             Model::RigidRing => "rigid-ring",
+        }
+    }
+}
+
+impl Mounting {
+    /// TOML / column name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mounting::RigidGround => "rigid-ground",
+            Mounting::PedestalsOnFrame => "pedestals-on-frame",
         }
     }
 }

@@ -135,3 +135,18 @@ pub const MAX_ATTEMPTS: u32 = 8;
 /// next draw is simulated regardless (each costs one frequency-domain
 /// solve of the rotor, microseconds).
 pub const SCREEN_DRAWS: u32 = 200;
+
+/// Pedestal mass, kg, when a recipe mounts the rotor on pedestals on a
+/// frame and leaves the key out: of the order of the rotor's own mass per
+/// bearing (the default rotor is about 62 kg, disk and shaft).
+pub const PEDESTAL_MASS_KG: f64 = 40.0;
+/// A pedestal's own natural frequency on a rigid mount, Hz (k = m (2πf)²).
+pub const PEDESTAL_FREQ_HZ: f64 = 300.0;
+/// A pedestal's damping ratio (c = 2ζ√(km)).
+pub const PEDESTAL_DAMPING_RATIO: f64 = 0.05;
+/// Frame mass, kg (without the stator, whose mass the solver adds).
+pub const FRAME_MASS_KG: f64 = 150.0;
+/// The frame's own natural frequency on its springs, Hz.
+pub const FRAME_FREQ_HZ: f64 = 150.0;
+/// The frame's damping ratio.
+pub const FRAME_DAMPING_RATIO: f64 = 0.05;

@@ -97,7 +97,7 @@ pub mod shards;
 pub mod splits;
 pub mod windows;
 
-pub use categories::{BoundaryCondition, CasingQuantity, Model, RunoutKind, Sampling};
+pub use categories::{BoundaryCondition, CasingQuantity, Model, Mounting, RunoutKind, Sampling};
 pub use columns::Columns;
 pub use distribution::{Categorical, Distribution};
 pub use error::{Problem, RecipeError, ShardError};

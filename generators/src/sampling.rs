@@ -94,10 +94,24 @@ pub enum Slot {
     RotorAlpha,
     /// Shaft Rayleigh β.
     RotorBeta,
+    /// Rigid ground or pedestals on a frame.
+    Mounting,
+    /// Pedestal mass.
+    PedestalMass,
+    /// Pedestal natural frequency.
+    PedestalFreq,
+    /// Pedestal damping ratio.
+    PedestalDamping,
+    /// Frame mass.
+    FrameMass,
+    /// Frame natural frequency.
+    FrameFreq,
+    /// Frame damping ratio.
+    FrameDamping,
 }
 
 /// Number of slots.
-pub const SLOTS: usize = Slot::RotorBeta as usize + 1;
+pub const SLOTS: usize = Slot::FrameDamping as usize + 1;
 
 /// The probability levels of one candidate, one per slot.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -214,6 +228,7 @@ impl<'r> Sampler<'r> {
         let r = self.recipe;
         let u = self.levels(index, attempt);
         let (ro, ca, co, op) = (&r.rotor, &r.casing, &r.contact, &r.operation);
+        let fo = &r.foundation;
         ScenarioParams {
             scenario_index: index,
             group_id: index,
@@ -237,6 +252,15 @@ impl<'r> Sampler<'r> {
                 .quantile(u.get(Slot::BearingDamping)),
             rotor_alpha_per_s: ro.rotor_alpha_per_s.quantile(u.get(Slot::RotorAlpha)),
             rotor_beta_s: ro.rotor_beta_s.quantile(u.get(Slot::RotorBeta)),
+            mounting: fo.mounting.pick(u.get(Slot::Mounting)),
+            pedestal_mass_kg: fo.pedestal_mass_kg.quantile(u.get(Slot::PedestalMass)),
+            pedestal_freq_hz: fo.pedestal_freq_hz.quantile(u.get(Slot::PedestalFreq)),
+            pedestal_damping_ratio: fo
+                .pedestal_damping_ratio
+                .quantile(u.get(Slot::PedestalDamping)),
+            frame_mass_kg: fo.frame_mass_kg.quantile(u.get(Slot::FrameMass)),
+            frame_freq_hz: fo.frame_freq_hz.quantile(u.get(Slot::FrameFreq)),
+            frame_damping_ratio: fo.frame_damping_ratio.quantile(u.get(Slot::FrameDamping)),
             casing_inner_radius_m: ca.inner_radius_m.quantile(u.get(Slot::CasingInnerRadius)),
             casing_thickness_m: ca.thickness_m.quantile(u.get(Slot::CasingThickness)),
             casing_length_m: ca.length_m.quantile(u.get(Slot::CasingLength)),

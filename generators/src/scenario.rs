@@ -1,7 +1,7 @@
 //! One sampled scenario: every parameter the solver needs, flat, SI, with
 //! the unit in each name.
 
-use crate::categories::{BoundaryCondition, Model};
+use crate::categories::{BoundaryCondition, Model, Mounting};
 use crate::columns::{Columns, col};
 use serde::{Deserialize, Serialize};
 
@@ -33,6 +33,27 @@ pub struct ScenarioParams {
     pub rotor_alpha_per_s: f64,
     /// Shaft Rayleigh damping β, s.
     pub rotor_beta_s: f64,
+    /// What the bearings and the stator stand on.
+    #[serde(default)]
+    pub mounting: Mounting,
+    /// Pedestal mass, kg (each bearing's).
+    #[serde(default)]
+    pub pedestal_mass_kg: f64,
+    /// Pedestal natural frequency on a rigid mount, Hz.
+    #[serde(default)]
+    pub pedestal_freq_hz: f64,
+    /// Pedestal damping ratio.
+    #[serde(default)]
+    pub pedestal_damping_ratio: f64,
+    /// Frame mass without the stator, kg.
+    #[serde(default)]
+    pub frame_mass_kg: f64,
+    /// Frame natural frequency on its springs, Hz.
+    #[serde(default)]
+    pub frame_freq_hz: f64,
+    /// Frame damping ratio.
+    #[serde(default)]
+    pub frame_damping_ratio: f64,
     /// Casing bore (inner) radius, m.
     pub casing_inner_radius_m: f64,
     /// Casing wall thickness, m.
@@ -98,6 +119,7 @@ impl ScenarioParams {
                 self.casing_boundary_condition.as_str(),
             ),
             ("clearance_config", self.clearance_config()),
+            ("mounting", self.mounting.as_str()),
         ]
     }
 }
@@ -130,6 +152,16 @@ impl Columns for ScenarioParams {
             ),
             col(prefix, "rotor_alpha_per_s", self.rotor_alpha_per_s),
             col(prefix, "rotor_beta_s", self.rotor_beta_s),
+            col(prefix, "pedestal_mass_kg", self.pedestal_mass_kg),
+            col(prefix, "pedestal_freq_hz", self.pedestal_freq_hz),
+            col(
+                prefix,
+                "pedestal_damping_ratio",
+                self.pedestal_damping_ratio,
+            ),
+            col(prefix, "frame_mass_kg", self.frame_mass_kg),
+            col(prefix, "frame_freq_hz", self.frame_freq_hz),
+            col(prefix, "frame_damping_ratio", self.frame_damping_ratio),
             col(prefix, "casing_inner_radius_m", self.casing_inner_radius_m),
             col(prefix, "casing_thickness_m", self.casing_thickness_m),
             col(prefix, "casing_length_m", self.casing_length_m),

@@ -6,9 +6,13 @@ use super::casing_cmd::{self, CasingArgs};
 use super::rotor_arg::{RotorArg, solve_error};
 use rubgen::model::rotor::Rotor;
 use rubgen::solve::{
-    CriticalDamping, CriticalSpeeds, Mode, critical_damping, critical_speeds, grid_points_up_to,
-    modes,
+    CriticalDamping, CriticalSpeeds, Mode, critical_damping, critical_speeds,
+    foundation_energy_share, grid_points_up_to, modes,
 };
+
+/// Foundation energy share at and above which a mode is listed as a
+/// support mode (the shaft riding on its pedestals or frame).
+const SUPPORT_MODE_SHARE: f64 = 0.5;
 use serde_json::json;
 
 /// Arguments of `rubgen modes`.
@@ -64,6 +68,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
             "max_speed_hz": args.max_speed_hz,
             "standstill_hz": standstill.iter().map(|m| m.freq_hz).collect::<Vec<_>>(),
             "standstill_damping_ratio": standstill.iter().map(|m| m.damping_ratio).collect::<Vec<_>>(),
+            "standstill_foundation_energy_share": standstill.iter().map(|m| foundation_energy_share(&rotor, m)).collect::<Vec<_>>(),
             "critical_speeds_hz": { "forward": critical.forward, "backward": critical.backward },
             "critical_speed_damping_ratio": { "forward": damping.forward, "backward": damping.backward },
         });
@@ -83,22 +88,37 @@ fn print_tables(
 ) {
     println!("Rotor: {}", args.rotor.label());
     println!(
-        "  {} nodes, {} shaft elements, {} disk(s), {} bearing(s), {} rigid support(s)",
+        "  {} nodes, {} shaft elements, {} disk(s), {} bearing(s), {} rigid support(s), {} pedestal(s), {}",
         rotor.node_count(),
         rotor.elements.len(),
         rotor.disks.len(),
         rotor.bearings.len(),
-        rotor.supports.len()
+        rotor.supports.len(),
+        rotor.pedestals.len(),
+        if rotor.frame.is_some() {
+            "a frame"
+        } else {
+            "no frame (rigid ground)"
+        }
     );
     println!();
-    println!("Standstill natural frequencies (damped)");
+    println!("Standstill natural frequencies (damped); foundation_share: share of the");
     println!(
-        "  {:>4}  {:>12}  {:>13}",
-        "mode", "freq_hz", "damping_ratio"
+        "mode's kinetic energy in the pedestals and the frame (a support mode at >= {SUPPORT_MODE_SHARE})"
+    );
+    println!(
+        "  {:>4}  {:>12}  {:>13}  {:>16}",
+        "mode", "freq_hz", "damping_ratio", "foundation_share"
     );
     for (i, m) in standstill.iter().enumerate() {
+        let share = foundation_energy_share(rotor, m);
+        let kind = if share >= SUPPORT_MODE_SHARE {
+            "  support mode"
+        } else {
+            ""
+        };
         println!(
-            "  {:>4}  {:>12.3}  {:>13.5}",
+            "  {:>4}  {:>12.3}  {:>13.5}  {share:>16.3}{kind}",
             i + 1,
             m.freq_hz,
             m.damping_ratio

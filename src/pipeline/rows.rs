@@ -29,7 +29,7 @@ use generators::{Columns, Measurement, Recipe, Sampler, ScenarioParams, Split};
 /// `async_amp_m`, `async_whirl_direction`) and `sync_1x_amp_m` after
 /// `periodicity`; the shaft damping parameters `rotor_alpha_per_s`,
 /// `rotor_beta_s`.
-pub const FEATURES_SCHEMA_VERSION: &str = "2";
+pub const FEATURES_SCHEMA_VERSION: &str = "3";
 
 /// Continuous label columns, in order (see [`label_values`]).
 pub const LABEL_FLOATS: [&str; 12] = [
@@ -81,6 +81,8 @@ pub const SPLIT_VALUES: [&str; 3] = ["train", "validation", "test"];
 pub const MODEL_VALUES: [&str; 2] = ["flexible", "rigid-ring"];
 /// `casing_boundary_condition` dictionary values.
 pub const BC_VALUES: [&str; 3] = ["clamped-free", "clamped-clamped", "simply-supported"];
+/// Dictionary of the `mounting` column.
+pub const MOUNTING_VALUES: [&str; 2] = ["rigid-ground", "pedestals-on-frame"];
 /// `angle_reference` dictionary values.
 pub const ANGLE_REFERENCE_VALUES: [&str; 2] = ["keyphasor", "speed"];
 /// `casing_quantity` dictionary values.
@@ -178,6 +180,7 @@ fn features_columns(recipe: &Recipe) -> Vec<(ColumnRole, ColumnDef)> {
             def("model", dict(&MODEL_VALUES)),
             def("casing_boundary_condition", dict(&BC_VALUES)),
             def("clearance_config", dict(&CLEARANCE_CONFIG_VALUES)),
+            def("mounting", dict(&MOUNTING_VALUES)),
         ],
     );
     add(

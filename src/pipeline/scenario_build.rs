@@ -3,9 +3,9 @@
 
 use crate::contact::{ClearanceGeometry, Friction, RigidRing};
 use crate::model::casing::{BoundaryCondition, CasingParams};
-use crate::model::rotor::{Bearing, Rotor, StructuralDamping};
+use crate::model::rotor::{Bearing, Rotor, StructuralDamping, SupportMass};
 use crate::solve::rub::{FlexibleCasing, Integration, RubScenario, Start, Stator};
-use generators::{Model, OutputPlan, Recipe, ScenarioParams};
+use generators::{Model, Mounting, OutputPlan, Recipe, ScenarioParams};
 
 /// How many simulation samples the measurement chain reads, and where the
 /// record sits in them.
@@ -38,7 +38,8 @@ impl SimExtent {
 }
 
 /// The paper rotor with the sampled disk (its rim radius: the casing bore
-/// less the clearance), shaft scale and bearings.
+/// less the clearance), shaft scale, bearings and shaft damping; on
+/// pedestals on a frame when the scenario's mounting says so.
 fn rotor(p: &ScenarioParams) -> Rotor {
     let mut r = Rotor::paper_default();
     for d in &mut r.disks {
@@ -63,6 +64,22 @@ fn rotor(p: &ScenarioParams) -> Rotor {
         beta_s: p.rotor_beta_s,
         modal_ratio: 0.0,
     };
+    if p.mounting == Mounting::PedestalsOnFrame {
+        let pedestal = SupportMass::tuned(
+            p.pedestal_mass_kg,
+            p.pedestal_freq_hz,
+            p.pedestal_damping_ratio,
+        );
+        r.pedestals = vec![pedestal; r.bearings.len()];
+        for (i, b) in r.bearings.iter_mut().enumerate() {
+            b.pedestal = Some(i);
+        }
+        r.frame = Some(SupportMass::tuned(
+            p.frame_mass_kg,
+            p.frame_freq_hz,
+            p.frame_damping_ratio,
+        ));
+    }
     r
 }
 

@@ -8,10 +8,13 @@
 //! draws before simulating them. It is recorded on every row as
 //! `linear_orbit_gap_ratio`; the labels never depend on it.
 
-use crate::solve::harmonic::{Unbalance, unbalance_response};
+use crate::model::rotor::DOFS_PER_NODE;
+use crate::solve::harmonic::{Unbalance, node_response, unbalance_response_dofs};
 use crate::solve::rub::RubScenario;
+use faer::c64;
 
-/// ρ = (major semi-axis of the disk's linear steady-state unbalance orbit)
+/// ρ = (major semi-axis of the disk's linear steady-state unbalance orbit,
+/// relative to the frame that carries the stator when there is one)
 /// / (smallest radial gap between disk and stator at rest). `None` when the
 /// rotor's response cannot be solved or the gap is not positive.
 pub fn linear_orbit_gap_ratio(scenario: &RubScenario) -> Option<f64> {
@@ -24,14 +27,21 @@ pub fn linear_orbit_gap_ratio(scenario: &RubScenario) -> Option<f64> {
         magnitude_kgm: scenario.unbalance_kgm,
         phase_rad: scenario.unbalance_phase_rad,
     };
-    let response = unbalance_response(
-        &scenario.rotor,
-        &unbalance,
-        scenario.disk_node,
-        &[scenario.speed_hz],
-    )
-    .ok()?;
-    let rho = response.first()?.major_semi_axis_m / gap_m;
+    let rotor = scenario.mounted_rotor();
+    let q =
+        unbalance_response_dofs(&rotor, &rotor.matrices(), &unbalance, scenario.speed_hz).ok()?;
+    let disk = DOFS_PER_NODE * scenario.disk_node;
+    let frame = |axis: usize| {
+        rotor
+            .frame_x_dof()
+            .map_or(c64::new(0.0, 0.0), |f| q[f + axis])
+    };
+    let relative = node_response(
+        scenario.speed_hz,
+        q[disk] - frame(0),
+        q[disk + 1] - frame(1),
+    );
+    let rho = relative.major_semi_axis_m / gap_m;
     rho.is_finite().then_some(rho)
 }
 

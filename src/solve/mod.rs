@@ -19,7 +19,7 @@ pub use critical_speeds::{
 };
 pub use error::SolveError;
 pub use harmonic::{NodeResponse, Unbalance, node_response, unbalance_response};
-pub use modal::{Mode, Whirl, mac, modes};
+pub use modal::{Mode, Whirl, foundation_energy_share, mac, modes};
 
 /// Make faer's dense linear algebra run sequentially, process-wide.
 ///

@@ -55,6 +55,26 @@ pub struct Mode {
     pub shape: Vec<c64>,
 }
 
+/// Share of a mode's kinetic energy (ω² φᴴ M φ / 2 at its own frequency,
+/// so the ratio φᴴ M_s φ / φᴴ M φ) carried by the pedestal and frame DOFs of
+/// `rotor`: near 1 for a support mode (the shaft riding on its supports),
+/// near 0 for a shaft bending mode; 0 on rigid ground.
+pub fn foundation_energy_share(rotor: &Rotor, mode: &Mode) -> f64 {
+    let shaft_dofs = DOFS_PER_NODE * rotor.node_count();
+    let m = rotor.matrices();
+    let (mut support, mut total) = (0.0, 0.0);
+    for (i, &di) in m.dofs.iter().enumerate() {
+        for (j, &dj) in m.dofs.iter().enumerate() {
+            let e = (mode.shape[di].conj() * mode.shape[dj]).re * m.mass[(i, j)];
+            total += e;
+            if di >= shaft_dofs && dj >= shaft_dofs {
+                support += e;
+            }
+        }
+    }
+    if total > 0.0 { support / total } else { 0.0 }
+}
+
 /// Damping ratio at and above which a root counts as overdamped and is no
 /// mode. Heavy stiffness-proportional damping makes the highest mesh modes
 /// so; their roots come out real up to rounding, or with a small imaginary

@@ -680,6 +680,42 @@ mod tests {
         (a, [m1, m2])
     }
 
+    /// A tap of a chained step reads what the propagator's own outputs read,
+    /// differentiated rows included (the derivative of a displacement row
+    /// is the velocity row, through the free response and the end input).
+    #[test]
+    fn output_taps_read_the_outputs_and_their_derivatives() {
+        let (a, [m1, _]) = two_masses();
+        let b = Mat::from_fn(4, 1, |i, _| if i == 2 { 1.0 / m1 } else { 0.0 });
+        let c = Mat::from_fn(4, 4, |i, j| f64::from(i == j));
+        let p = Propagator::new(&a, &b, &c, 0.004).unwrap();
+        let chained = p.chained::<1, 2>().unwrap();
+        let (tap, rate) = (p.tap(&[2, 3], false), p.tap(&[0, 1], true));
+        let mut eta = p.zero_state();
+        let mut zeta = chained.deferred(&eta, [0.0]);
+        for n in 0..200 {
+            let (u0, u1) = ((0.2 * n as f64).sin(), (0.2 * (n + 1) as f64).sin());
+            p.step(&mut eta, &[0], &[u0], &[u1]);
+            chained.advance(&mut zeta, [u0]);
+            let (v, d) = (tap.read(&zeta), rate.read(&zeta));
+            for r in 0..2 {
+                let exact = p.output(&eta, r + 2);
+                let tapped = v[r] + tap.end_sensitivity(r, 0) * u1;
+                // The derivative of a position row is the velocity row (no
+                // feedthrough: the input is a force).
+                let derived = d[r] + rate.end_sensitivity(r, 0) * u1;
+                assert!(
+                    (tapped - exact).abs() <= 1e-12 * exact.abs().max(1e-3),
+                    "{n} {r}"
+                );
+                assert!(
+                    (derived - exact).abs() <= 1e-9 * exact.abs().max(1e-3),
+                    "{n} {r}"
+                );
+            }
+        }
+    }
+
     /// The chained step (one fused pass per step) gives the same predictions
     /// as the propagator's own step, started, read, then completed with the
     /// end input, on a two-mass system with two inputs and four outputs
@@ -695,7 +731,10 @@ mod tests {
         let c = Mat::from_fn(4, 4, |i, j| f64::from(i == j));
         let p = Propagator::new(&a, &b, &c, 0.004).unwrap();
         let chained = p.chained::<2, 4>().expect("two inputs, four outputs");
-        assert!(p.chained::<1, 4>().is_none() && p.chained::<2, 3>().is_none());
+        // More inputs or outputs than the system has: none; fewer: the
+        // first ones (the rest enter as known inputs or through taps).
+        assert!(p.chained::<3, 4>().is_none() && p.chained::<2, 5>().is_none());
+        assert!(p.chained::<1, 4>().is_some() && p.chained::<2, 3>().is_some());
         let u = |n: usize| [(0.3 * n as f64).sin() * 5.0, (0.17 * n as f64).cos() - 0.5];
         let mut eta = p.zero_state();
         p.step(&mut eta, &[0, 1], &[1.0, -2.0], &u(0));

@@ -23,7 +23,8 @@
 //! adc = { bits = 16, full_scale_m = 0.05 }
 //! ```
 //!
-//! Tables: `rotor` ([`RotorSpec`]), `casing` ([`CasingSpec`]), `contact`
+//! Tables: `rotor` ([`RotorSpec`]), `foundation` ([`FoundationSpec`]),
+//! `casing` ([`CasingSpec`]), `contact`
 //! ([`ContactSpec`]), `operation` ([`OperationSpec`]), `simulation`
 //! ([`SimulationSpec`]), `output` ([`OutputSpec`]), `sensors`
 //! ([`SensorSpec`]), `noise` ([`NoiseSpec`]). Every key but `description`,
@@ -36,8 +37,8 @@ mod validate;
 
 pub use load::RecipeBook;
 pub use sections::{
-    AdcSpec, Balance, CasingSpec, ChannelNoiseSpec, ContactSpec, NoiseSpec, OperationSpec,
-    OutputSpec, RotorSpec, SensorSpec, SimulationSpec, SplitFractions,
+    AdcSpec, Balance, CasingSpec, ChannelNoiseSpec, ContactSpec, FoundationSpec, NoiseSpec,
+    OperationSpec, OutputSpec, RotorSpec, SensorSpec, SimulationSpec, SplitFractions,
 };
 pub use validate::{
     ALIAS_FREE_ORDERS, MAX_SIMULATED_S, MIN_STEPS_PER_REVOLUTION, MIN_WINDOW_REVOLUTIONS,
@@ -75,6 +76,9 @@ pub struct Recipe {
     /// Casing parameters.
     #[serde(default)]
     pub casing: CasingSpec,
+    /// Pedestals and frame.
+    #[serde(default)]
+    pub foundation: FoundationSpec,
     /// Clearance and rub law.
     #[serde(default)]
     pub contact: ContactSpec,

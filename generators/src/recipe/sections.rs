@@ -1,7 +1,7 @@
 //! The tables of a recipe. Every key is optional and falls back to
 //! [`crate::defaults`]; unknown keys are refused.
 
-use crate::categories::{BoundaryCondition, CasingQuantity, Model};
+use crate::categories::{BoundaryCondition, CasingQuantity, Model, Mounting};
 use crate::defaults as d;
 use crate::distribution::{Categorical, Distribution};
 use crate::noise::{Runout, SpeedFluctuation};
@@ -42,6 +42,45 @@ impl Default for RotorSpec {
             bearing_damping_ns_per_m: Distribution::fixed(d::BEARING_DAMPING_NS_PER_M),
             rotor_alpha_per_s: Distribution::fixed(d::ROTOR_ALPHA_PER_S),
             rotor_beta_s: Distribution::fixed(d::ROTOR_BETA_S),
+        }
+    }
+}
+
+/// `[recipes.NAME.foundation]`: what the bearings and the stator stand on.
+/// With `mounting = "pedestals-on-frame"` each bearing sits in a pedestal
+/// (mass, own natural frequency on a rigid mount, damping ratio: k = m(2πf)²,
+/// c = 2ζ√(km)), both pedestals stand on a frame that carries the stator
+/// and stands on springs to the ground (likewise). The other keys are
+/// sampled in either case and ignored on rigid ground.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FoundationSpec {
+    /// Rigid ground (the paper machine, the default) or pedestals on a frame.
+    pub mounting: Categorical<Mounting>,
+    /// Mass of each pedestal, kg.
+    pub pedestal_mass_kg: Distribution,
+    /// A pedestal's natural frequency on a rigid mount, Hz.
+    pub pedestal_freq_hz: Distribution,
+    /// A pedestal's damping ratio.
+    pub pedestal_damping_ratio: Distribution,
+    /// Mass of the frame, kg, without the stator.
+    pub frame_mass_kg: Distribution,
+    /// The frame's natural frequency on its springs (without the stator), Hz.
+    pub frame_freq_hz: Distribution,
+    /// The frame's damping ratio.
+    pub frame_damping_ratio: Distribution,
+}
+
+impl Default for FoundationSpec {
+    fn default() -> Self {
+        FoundationSpec {
+            mounting: Categorical::Fixed(Mounting::RigidGround),
+            pedestal_mass_kg: Distribution::fixed(d::PEDESTAL_MASS_KG),
+            pedestal_freq_hz: Distribution::fixed(d::PEDESTAL_FREQ_HZ),
+            pedestal_damping_ratio: Distribution::fixed(d::PEDESTAL_DAMPING_RATIO),
+            frame_mass_kg: Distribution::fixed(d::FRAME_MASS_KG),
+            frame_freq_hz: Distribution::fixed(d::FRAME_FREQ_HZ),
+            frame_damping_ratio: Distribution::fixed(d::FRAME_DAMPING_RATIO),
         }
     }
 }

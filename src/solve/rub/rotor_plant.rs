@@ -219,15 +219,10 @@ impl RotorPlant {
     }
 
     /// The plant of `scenario`: its rotor, rubbing disk, speed, unbalance
-    /// and step. On a frame, the flexible casing's shell mass rides on the
-    /// frame ([`Rotor::with_frame_payload_kg`]); the rigid ring is massless.
+    /// and step, on the scenario's [`RubScenario::mounted_rotor`].
     pub fn of(scenario: &RubScenario) -> Result<Self, RubError> {
-        let payload_kg = match &scenario.stator {
-            super::scenario::Stator::FlexibleCasing(c) => c.params.shell_mass_kg(),
-            super::scenario::Stator::RigidRing(_) => 0.0,
-        };
         RotorPlant::new(
-            &scenario.rotor.with_frame_payload_kg(payload_kg),
+            &scenario.mounted_rotor(),
             scenario.disk_node,
             scenario.speed_hz,
             scenario.unbalance_kgm,

@@ -389,6 +389,17 @@ impl RubScenario {
         }
     }
 
+    /// The rotor as the solver builds it: on a frame, the flexible casing's
+    /// shell mass rides on the frame ([`Rotor::with_frame_payload_kg`]); the
+    /// rigid ring is massless. The rotor itself otherwise.
+    pub fn mounted_rotor(&self) -> Rotor {
+        let payload_kg = match &self.stator {
+            Stator::FlexibleCasing(c) => c.params.shell_mass_kg(),
+            Stator::RigidRing(_) => 0.0,
+        };
+        self.rotor.with_frame_payload_kg(payload_kg)
+    }
+
     /// Rim radius of the rubbing disk, m (0 when `disk_node` names no disk,
     /// which [`RubScenario::validate`] refuses).
     pub fn disk_radius_m(&self) -> f64 {

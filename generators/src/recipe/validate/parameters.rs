@@ -53,6 +53,53 @@ impl Recipe {
         })
     }
 
+    /// The pedestals' and the frame's masses, frequencies and damping
+    /// ratios (checked whether or not the mounting uses them).
+    fn validate_foundation(&self) -> Result<(), Problem> {
+        let f = &self.foundation;
+        check(f.mounting.shape_problem().is_none(), || {
+            let (what, allowed) = f.mounting.shape_problem().unwrap_or_default();
+            problem("foundation.mounting", show(&f.mounting), allowed, what)
+        })?;
+        for (key, v) in [
+            ("foundation.pedestal_mass_kg", &f.pedestal_mass_kg),
+            ("foundation.frame_mass_kg", &f.frame_mass_kg),
+        ] {
+            dist(
+                key,
+                v,
+                range(0.0, false, 1e5, true),
+                "a support mass is positive; beyond 100 t it is the ground itself",
+            )?;
+        }
+        for (key, v) in [
+            ("foundation.pedestal_freq_hz", &f.pedestal_freq_hz),
+            ("foundation.frame_freq_hz", &f.frame_freq_hz),
+        ] {
+            dist(
+                key,
+                v,
+                range(0.0, false, 1e4, true),
+                "a support's natural frequency is positive; beyond 10 kHz the support is rigid at every speed a recipe runs",
+            )?;
+        }
+        for (key, v) in [
+            (
+                "foundation.pedestal_damping_ratio",
+                &f.pedestal_damping_ratio,
+            ),
+            ("foundation.frame_damping_ratio", &f.frame_damping_ratio),
+        ] {
+            dist(
+                key,
+                v,
+                range(0.0, true, 1.0, false),
+                "an underdamped support",
+            )?;
+        }
+        Ok(())
+    }
+
     pub(super) fn validate_parameters(&self) -> Result<(), Problem> {
         let r = &self.rotor;
         dist(
@@ -103,6 +150,7 @@ impl Recipe {
             range(0.0, true, d::MAX_ROTOR_BETA_S, true),
             "Rayleigh beta is not negative, and beyond 0.1 s it makes every mode above 3.2 Hz overdamped",
         )?;
+        self.validate_foundation()?;
         let c = &self.casing;
         dist(
             "casing.inner_radius_m",
