@@ -247,6 +247,30 @@ fn non_physical_clearance_and_eccentricity_are_refused() {
 }
 
 #[test]
+fn non_physical_foundations_are_refused() {
+    refused(
+        append("[recipes.r.foundation]\nmounting = \"on-springs\""),
+        &["mounting", "on-springs"],
+    );
+    refused(
+        append("[recipes.r.foundation]\nframe_freq_hz = -5.0"),
+        &["foundation.frame_freq_hz", "-5", "(0, 10000]"],
+    );
+    refused(
+        append("[recipes.r.foundation]\npedestal_mass_kg = 0.0"),
+        &["foundation.pedestal_mass_kg", "(0, 100000]"],
+    );
+    refused(
+        append("[recipes.r.foundation]\nframe_damping_ratio = 1.0"),
+        &["foundation.frame_damping_ratio", "[0, 1)"],
+    );
+    refused(
+        append("[recipes.r.foundation]\nframe_stiffness_n_per_m = 1e8"),
+        &["frame_stiffness_n_per_m"],
+    );
+}
+
+#[test]
 fn bad_counts_and_splits_are_refused() {
     refused(
         |b| b.replace("scenarios = 10", "scenarios = 0"),

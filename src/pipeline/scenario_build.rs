@@ -187,4 +187,28 @@ mod tests {
             Rotor::default_machine().structural_damping
         );
     }
+
+    /// A recipe on pedestals on a frame gives every bearing its own
+    /// pedestal and a frame, each with k = m(2πf)² and c = 2ζ√(km) of the
+    /// sampled mass, frequency and damping ratio; the default is rigid
+    /// ground.
+    #[test]
+    fn recipe_foundation_reaches_the_rotor() {
+        let r = first_rotor(
+            "[recipes.r]\ndescription = \"t\"\nscenarios = 1\nseed = 1\n[recipes.r.foundation]\nmounting = \"pedestals-on-frame\"\npedestal_mass_kg = 30.0\npedestal_freq_hz = 200.0\npedestal_damping_ratio = 0.05\nframe_mass_kg = 100.0\nframe_freq_hz = 120.0\nframe_damping_ratio = 0.04\n",
+        );
+        assert_eq!(r.pedestals.len(), r.bearings.len());
+        for (i, b) in r.bearings.iter().enumerate() {
+            assert_eq!(b.pedestal, Some(i));
+        }
+        let w = std::f64::consts::TAU * 200.0;
+        let p = r.pedestals[0];
+        assert!((p.kxx_n_per_m - 30.0 * w * w).abs() <= 1e-9 * p.kxx_n_per_m);
+        let c = 2.0 * 0.05 * (p.kxx_n_per_m * 30.0).sqrt();
+        assert!((p.cxx_ns_per_m - c).abs() <= 1e-9 * c);
+        let f = r.frame.expect("a frame");
+        assert!((f.natural_freq_x_hz() - 120.0).abs() < 1e-9);
+        let ground = first_rotor("[recipes.r]\ndescription = \"t\"\nscenarios = 1\nseed = 1\n");
+        assert!(!ground.has_foundation());
+    }
 }
