@@ -46,6 +46,27 @@ fn modes_json_contract() {
     assert_eq!(v["rotor"]["disks"][0]["mass_kg"].as_f64(), Some(38.5));
 }
 
+/// On pedestals on a frame (`examples/rotors/on_frame.toml`) `modes` lists
+/// support modes: some standstill mode carries most of its kinetic energy
+/// in the foundation, and the first (the disk's pitching mode) stays a
+/// shaft mode. On rigid ground every share is zero.
+#[test]
+fn modes_lists_the_support_modes_of_a_rotor_on_a_frame() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/rotors/on_frame.toml");
+    let v = json(&["modes", "--json", "--rotor", path]);
+    let share = numbers(&v["standstill_foundation_energy_share"]);
+    assert!(share[0] < 0.1, "{share:?}");
+    assert!(share.iter().any(|s| *s > 0.5), "{share:?}");
+    let ground = json(&["modes", "--json"]);
+    assert!(
+        numbers(&ground["standstill_foundation_energy_share"])
+            .iter()
+            .all(|s| *s == 0.0)
+    );
+    let table = rubgen(&["modes", "--rotor", path]);
+    assert!(String::from_utf8_lossy(&table.stdout).contains("support mode"));
+}
+
 /// The same rotor given as a file gives the same critical speeds.
 #[test]
 fn rotor_file_swaps_in() {
@@ -103,6 +124,15 @@ fn bad_rotor_file_exits_2_with_a_clear_message() {
             "missing_node.toml",
             good.replace("node = 3\n", "node = 9\n"),
             "bearings[1].node",
+        ),
+        (
+            "missing_pedestal.toml",
+            good.replacen(
+                "cyy_ns_per_m = 1000.0",
+                "cyy_ns_per_m = 1000.0\npedestal = 0",
+                1,
+            ),
+            "bearings[0].pedestal",
         ),
     ];
     for (name, text, key) in cases {
