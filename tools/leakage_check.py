@@ -40,6 +40,9 @@ def load(directory):
 def indicator_columns(df, prefix):
     """Numeric feature columns of one channel group (e.g. `casing_node`)."""
     cols = [c for c in df.columns if c.startswith(prefix)]
+    # Settings of the channel group (SNRs, floors, ADC) are not indicators.
+    settings = ("_snr_db", "_pink_low_hz", "floor_rms", "_adc_", "_quantity")
+    cols = [c for c in cols if not any(s in c for s in settings)]
     return [c for c in cols if pd.api.types.is_numeric_dtype(df[c])]
 
 
@@ -77,7 +80,7 @@ def main():
     df = load(args.directory)
     rub = (df.regime != "no_rub").to_numpy()
     report = {"rows": len(df), "rub_rows": int(rub.sum())}
-    for group in ("casing_node", "disk_"):
+    for group in ("casing_node", "housing", "disk_"):
         cols = indicator_columns(df, group)
         aucs = {c: separation_auc(df[c].to_numpy(float), rub) for c in cols}
         aucs = {c: a for c, a in aucs.items() if a is not None}
@@ -89,7 +92,7 @@ def main():
                 df.assign(rub=rub), cols, "rub"
             ),
         }
-    every = indicator_columns(df, "casing_node") + indicator_columns(df, "disk_")
+    every = [c for g in ("casing_node", "housing", "disk_") for c in indicator_columns(df, g)]
     report["all_indicators"] = {
         "forest_regime_balanced_accuracy": forest_score(df, every, "regime"),
         "forest_rub_balanced_accuracy": forest_score(df.assign(rub=rub), every, "rub"),

@@ -1,8 +1,8 @@
 //! The whole measurement chain of one scenario, from the solver's motion at
 //! the simulation rate to the recorded channels at the output rate:
 //! speed-fluctuation time warp → probe projection → runout → casing radial
-//! component (→ acceleration) → anti-alias decimation → noise (relative,
-//! then the absolute floor) → ADC.
+//! component (→ acceleration), housing acceleration → anti-alias
+//! decimation → noise (relative, then the absolute floor) → ADC.
 //!
 //! The random streams are those of [`crate::seeding`]:
 //! `(seed, SpeedFluctuation, index)` for the warp,
@@ -40,6 +40,9 @@ pub struct Motion<'a> {
     /// `(ux, uy)` of each casing sensor node, in the order of
     /// [`Measurement::casing_nodes`], m.
     pub casing_xy_m: &'a [(&'a [f64], &'a [f64])],
+    /// Horizontal (x) absolute displacement of each bearing housing with an
+    /// accelerometer (bearings 1, 2, ...), m; empty when none is recorded.
+    pub housing_x_m: &'a [&'a [f64]],
 }
 
 /// What the sensors recorded, at the output rate.
@@ -52,6 +55,9 @@ pub struct Recorded {
     /// One radial signal per casing node, m or m/s² (see
     /// [`Measurement::casing_quantity`]).
     pub casing: Vec<Vec<f64>>,
+    /// One horizontal acceleration per bearing housing, m/s² (empty when
+    /// the recipe records none).
+    pub housing: Vec<Vec<f64>>,
     /// Keyphasor pulse sample indices (empty if the keyphasor is off).
     pub keyphasor: Vec<usize>,
     /// Samples clipped by the ADCs, all channels.
@@ -128,6 +134,18 @@ pub fn record(
         clipped_samples += c;
         casing.push(s);
     }
+    let mut housing = Vec::new();
+    if let Some(noise) = &measurement.housing {
+        for (b, x) in motion.housing_x_m.iter().enumerate() {
+            let a = acceleration_from_displacement(&warped(x), fs);
+            let channel = Channel::Housing {
+                bearing: b as u32 + 1,
+            };
+            let (s, c) = noisy(a, channel, noise);
+            clipped_samples += c;
+            housing.push(s);
+        }
+    }
     let keyphasor = if measurement.keyphasor {
         let step = factor.max(1);
         let out_theta: Vec<f64> = theta
@@ -145,6 +163,7 @@ pub fn record(
         disk_a_m,
         disk_b_m,
         casing,
+        housing,
         keyphasor,
         clipped_samples,
     }

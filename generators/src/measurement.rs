@@ -119,6 +119,10 @@ pub struct Measurement {
     pub disk: ChannelNoise,
     /// Casing-sensor noise.
     pub casing: ChannelNoise,
+    /// Bearing-housing accelerometers' noise, when they are recorded
+    /// (`sensors.housing_accelerometers`).
+    #[serde(default)]
+    pub housing: Option<ChannelNoise>,
     /// Disk-probe runout.
     pub runout: Runout,
     /// Speed fluctuation.
@@ -126,7 +130,7 @@ pub struct Measurement {
 }
 
 impl Columns for Measurement {
-    /// The probe angle, `disk_…` and `casing_…` noise columns, runout
+    /// The probe angle, `disk_…`, `casing_…` (and `housing_…`) noise columns, runout
     /// (`disk_runout_…`) and speed fluctuation. `fs_hz` is left out: it is
     /// one of the row identifiers (docs/dataset.md, "Features table columns").
     fn columns(&self, prefix: &str) -> Vec<(String, f64)> {
@@ -137,6 +141,9 @@ impl Columns for Measurement {
         )];
         out.extend(self.disk.columns(&format!("{prefix}disk_")));
         out.extend(self.casing.columns(&format!("{prefix}casing_")));
+        if let Some(h) = &self.housing {
+            out.extend(h.columns(&format!("{prefix}housing_")));
+        }
         out.extend(self.runout.columns(&format!("{prefix}disk_")));
         out.extend(self.speed_fluctuation.columns(prefix));
         out
@@ -209,6 +216,17 @@ impl Sampler<'_> {
                 },
                 s.casing_quantity,
             ),
+            housing: s.housing_accelerometers.then(|| {
+                channel(
+                    &r.noise.housing,
+                    ChannelLevels {
+                        white: u.get(Slot::HousingWhiteSnr),
+                        pink: u.get(Slot::HousingPinkSnr),
+                        floor: u.get(Slot::HousingNoiseFloor),
+                    },
+                    CasingQuantity::Acceleration,
+                )
+            }),
             runout: r.noise.runout.clone(),
             speed_fluctuation: r.noise.speed_fluctuation,
         }

@@ -108,10 +108,16 @@ pub enum Slot {
     FrameFreq,
     /// Frame damping ratio.
     FrameDamping,
+    /// Housing-accelerometer white-noise SNR.
+    HousingWhiteSnr,
+    /// Housing-accelerometer pink-noise SNR.
+    HousingPinkSnr,
+    /// Housing-accelerometer noise floor.
+    HousingNoiseFloor,
 }
 
 /// Number of slots.
-pub const SLOTS: usize = Slot::FrameDamping as usize + 1;
+pub const SLOTS: usize = Slot::HousingNoiseFloor as usize + 1;
 
 /// The probability levels of one candidate, one per slot.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -21,6 +21,11 @@ pub enum Channel {
         /// Ring node index.
         node: u32,
     },
+    /// The accelerometer on bearing `bearing`'s housing (1 or 2).
+    Housing {
+        /// Bearing number, 1-based.
+        bearing: u32,
+    },
 }
 
 impl Channel {
@@ -30,6 +35,7 @@ impl Channel {
             Channel::DiskA => 0,
             Channel::DiskB => 1,
             Channel::Casing { node } => 1024 + node,
+            Channel::Housing { bearing } => 4096 + bearing,
         }
     }
 }

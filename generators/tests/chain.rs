@@ -105,6 +105,7 @@ fn run_on_orbit(recipe: &str, picks: &[(u64, u32)]) -> Vec<Recorded> {
         disk_x_m: &o.x,
         disk_y_m: &o.y,
         casing_xy_m: &casing,
+        housing_x_m: &[],
     };
     picks
         .iter()

@@ -220,10 +220,15 @@ pub fn run_benchmark(data: &BenchData, options: &BenchOptions) -> Result<Benchma
         });
     }
     let levels_of = |s: Sensor| noise_levels(data.snr_db(s), options.snr_bin_db);
-    let (disk_levels, casing_levels) = (levels_of(Sensor::Disk), levels_of(Sensor::Casing));
+    let (disk_levels, casing_levels, housing_levels) = (
+        levels_of(Sensor::Disk),
+        levels_of(Sensor::Casing),
+        levels_of(Sensor::Housing),
+    );
     let sensor_levels = |s: Sensor| match s {
         Sensor::Disk => &disk_levels,
         Sensor::Casing => &casing_levels,
+        Sensor::Housing => &housing_levels,
     };
     let per_indicator: Vec<(Vec<Entry>, Vec<LevelEntry>)> = data
         .indicators

@@ -61,6 +61,9 @@ pub struct BenchData {
     pub disk_snr_db: Vec<f64>,
     /// Combined white + pink SNR of the casing sensors per row, dB.
     pub casing_snr_db: Vec<f64>,
+    /// Combined white + pink SNR of the housing accelerometers per row, dB
+    /// (empty when the dataset has none).
+    pub housing_snr_db: Vec<f64>,
     /// Every indicator column, in table order.
     pub indicators: Vec<IndicatorColumn>,
 }
@@ -76,7 +79,17 @@ impl BenchData {
         match sensor {
             Sensor::Disk => &self.disk_snr_db,
             Sensor::Casing => &self.casing_snr_db,
+            Sensor::Housing => &self.housing_snr_db,
         }
+    }
+
+    /// The sensors of the indicator columns, disk and casing always.
+    fn sensors(&self) -> Vec<Sensor> {
+        let mut v = vec![Sensor::Disk, Sensor::Casing];
+        if self.indicators.iter().any(|c| c.sensor == Sensor::Housing) {
+            v.push(Sensor::Housing);
+        }
+        v
     }
 }
 
@@ -254,14 +267,15 @@ fn regimes(path: &Path, a: &dyn Array) -> Result<Vec<usize>, BenchError> {
     }
 }
 
-/// The columns every features file must have besides the indicators.
-fn required_columns() -> Vec<String> {
+/// The columns every features file must have besides the indicators: the
+/// label, the scenario, the speed and the SNRs of `sensors`.
+fn required_columns(sensors: &[Sensor]) -> Vec<String> {
     let mut v = vec![
         REGIME_COLUMN.to_string(),
         "scenario_id".into(),
         SPEED_COLUMN.into(),
     ];
-    for s in [Sensor::Disk, Sensor::Casing] {
+    for s in sensors {
         v.push(format!("{}_white_snr_db", s.as_str()));
         v.push(format!("{}_pink_snr_db", s.as_str()));
     }
@@ -288,7 +302,7 @@ fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
             let sensor = Sensor::of_column(name).ok_or_else(|| {
                 bad_file(
                     path,
-                    format!("indicator `{name}`: no sensor prefix (disk_ or casing_)"),
+                    format!("indicator `{name}`: no sensor prefix (disk_, casing_ or housing)"),
                 )
             })?;
             data.indicators.push(IndicatorColumn {
@@ -305,7 +319,8 @@ fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
             ));
         }
     }
-    let needed: Vec<String> = required_columns()
+    let sensors = data.sensors();
+    let needed: Vec<String> = required_columns(&sensors)
         .into_iter()
         .chain(data.indicators.iter().map(|c| c.name.clone()))
         .collect();
@@ -327,7 +342,7 @@ fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
             .extend(ids.iter().map(|v| v.map_or(-1, |x| x as i64)));
         data.speed_hz
             .extend(floats(path, SPEED_COLUMN, column(path, &b, SPEED_COLUMN)?)?);
-        for s in [Sensor::Disk, Sensor::Casing] {
+        for &s in &sensors {
             let get = |kind: &str| {
                 let name = format!("{}_{kind}_snr_db", s.as_str());
                 floats(path, &name, column(path, &b, &name)?)
@@ -341,6 +356,7 @@ fn read_file(path: &Path, data: &mut BenchData) -> Result<(), BenchError> {
             match s {
                 Sensor::Disk => data.disk_snr_db.extend(snr),
                 Sensor::Casing => data.casing_snr_db.extend(snr),
+                Sensor::Housing => data.housing_snr_db.extend(snr),
             }
         }
         for c in &mut data.indicators {
@@ -366,6 +382,7 @@ pub fn read_dataset(dir: &Path, split: Option<&str>) -> Result<BenchData, BenchE
         speed_hz: Vec::new(),
         disk_snr_db: Vec::new(),
         casing_snr_db: Vec::new(),
+        housing_snr_db: Vec::new(),
         indicators: Vec::new(),
     };
     for f in &files {

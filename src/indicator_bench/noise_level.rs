@@ -29,14 +29,18 @@ pub enum Sensor {
     Disk,
     /// A casing sensor (columns `casing_…`).
     Casing,
+    /// A bearing-housing accelerometer (columns `housing1_…`, `housing2_…`).
+    Housing,
 }
 
 impl Sensor {
-    /// `disk` or `casing`: the prefix of its columns and noise settings.
+    /// `disk`, `casing` or `housing`: the prefix of its columns and noise
+    /// settings.
     pub fn as_str(self) -> &'static str {
         match self {
             Sensor::Disk => "disk",
             Sensor::Casing => "casing",
+            Sensor::Housing => "housing",
         }
     }
 
@@ -46,6 +50,8 @@ impl Sensor {
             Some(Sensor::Disk)
         } else if name.starts_with("casing_") {
             Some(Sensor::Casing)
+        } else if name.starts_with("housing") {
+            Some(Sensor::Housing)
         } else {
             None
         }

@@ -18,7 +18,9 @@ use super::severity::{in_band, linear_orbit_gap_ratio};
 use super::split_plan::split_of;
 use super::table::Row;
 use super::waveforms::{WindowSignals, waveform_row};
-use super::window_features::{casing_features, casing_unit, disk_features, reference};
+use super::window_features::{
+    casing_features, casing_unit, disk_features, housing_features, reference,
+};
 use crate::solve::rub::{RubError, RubRun, RubScenario, simulate};
 use features::FeatureExtractor;
 use generators::chain::{Motion, Recorded, record};
@@ -287,12 +289,14 @@ fn recording(
     let casing = (&h.casing_x_m[start..], &h.casing_y_m[start..]);
     let used = recorded_measurement(&c.measurement, p.model);
     let casing_xy: Vec<(&[f64], &[f64])> = used.casing_nodes.iter().map(|_| casing).collect();
+    let housing_x: Vec<&[f64]> = h.housing_m.iter().map(|xy| &xy[0][start..]).collect();
     let motion = Motion {
         fs_hz: 1.0 / ctx.recipe.simulation.dt_s,
         start_time_s: h.time_s[start],
         disk_x_m: &h.disk_x_m[start..],
         disk_y_m: &h.disk_y_m[start..],
         casing_xy_m: &casing_xy,
+        housing_x_m: &housing_x,
     };
     let rec = record(&used, p, ctx.recipe.seed, e.decimation_factor, &motion);
     Ok((rec, used, start))
@@ -420,6 +424,9 @@ fn rows_of(
                 .map(|j| &rec.casing[j][w.clone()]);
             feats.extend(casing_features(ex, node, unit, signal, fs, r));
             casing.push((node, signal));
+        }
+        for (b, signal) in rec.housing.iter().enumerate() {
+            feats.extend(housing_features(ex, b + 1, &signal[w.clone()], fs, r));
         }
         if ctx.waveforms {
             let signals = WindowSignals {

@@ -6,6 +6,9 @@
 //! * Each casing sensor is one channel: its channel indicators become
 //!   `casing_nodeNN_…` (the pair indicators of a single channel mean
 //!   nothing and are left out).
+//! * Each bearing-housing accelerometer (with
+//!   `sensors.housing_accelerometers`) likewise: `housingB_…` for bearing B
+//!   (1, 2), in m/s².
 //!
 //! Indicators in "signal units" get the sensor's unit appended (`_m`, or
 //! `_m_per_s2` for casing accelerometers). A window whose signal the
@@ -50,6 +53,37 @@ pub fn casing_prefix(node: usize) -> String {
     format!("casing_node{node:02}_")
 }
 
+/// Column prefix of the accelerometer on bearing `bearing`'s housing (1-based).
+pub fn housing_prefix(bearing: usize) -> String {
+    format!("housing{bearing}_")
+}
+
+/// Unit suffix of the housing accelerometers.
+const HOUSING_UNIT: &str = "m_per_s2";
+
+/// Bearings whose housings carry an accelerometer in `recipe` (1-based):
+/// the first two bearings, when `sensors.housing_accelerometers` is on.
+pub fn housing_bearings(recipe: &Recipe) -> Vec<usize> {
+    if recipe.sensors.housing_accelerometers {
+        vec![1, 2]
+    } else {
+        Vec::new()
+    }
+}
+
+/// The single-channel features (`x_…` channel-scope definitions) under the
+/// column prefix `prefix` in `unit`, with their definitions.
+fn channel_defs<'a>(
+    defs: &'a [(String, &'a FeatureDef)],
+    prefix: &'a str,
+    unit: &'a str,
+) -> impl Iterator<Item = (usize, String, &'a FeatureDef)> + 'a {
+    defs.iter()
+        .enumerate()
+        .filter(|(_, (n, d))| d.scope == Scope::Channel && n.starts_with("x_"))
+        .map(move |(k, (n, d))| (k, with_unit(&format!("{prefix}{}", &n[2..]), d, unit), *d))
+}
+
 /// Every feature column of `recipe`'s rows, in order.
 pub fn feature_columns(recipe: &Recipe) -> Vec<String> {
     let defs = expanded_features();
@@ -61,6 +95,10 @@ pub fn feature_columns(recipe: &Recipe) -> Vec<String> {
                 .filter(|(n, d)| d.scope == Scope::Channel && n.starts_with("x_"))
                 .map(|(n, d)| with_unit(&format!("{}{}", casing_prefix(node), &n[2..]), d, unit)),
         );
+    }
+    for b in housing_bearings(recipe) {
+        let prefix = housing_prefix(b);
+        out.extend(channel_defs(&defs, &prefix, HOUSING_UNIT).map(|(_, name, _)| name));
     }
     out
 }
@@ -88,6 +126,12 @@ pub fn definitions_json(recipe: &Recipe) -> serde_json::Value {
         {
             let name = with_unit(&format!("{}{}", casing_prefix(node), &n[2..]), d, unit);
             map.insert(name, describe(d, unit.replace("_per_", "/").as_str()));
+        }
+    }
+    for b in housing_bearings(recipe) {
+        let prefix = housing_prefix(b);
+        for (_, name, d) in channel_defs(&defs, &prefix, HOUSING_UNIT) {
+            map.insert(name, describe(d, "m/s2"));
         }
     }
     let plan = recipe.output_plan();
@@ -152,5 +196,22 @@ pub fn casing_features(
                 values.as_ref().map(|v| v.entries[k].1),
             )
         })
+        .collect()
+}
+
+/// Features of the accelerometer on bearing `bearing`'s housing for one
+/// window (m/s²).
+pub fn housing_features(
+    ex: &mut FeatureExtractor,
+    bearing: usize,
+    signal: &[f64],
+    fs_hz: f64,
+    reference: AngleReference<'_>,
+) -> Vec<(String, Option<f64>)> {
+    let defs = expanded_features();
+    let values = ex.compute(signal, signal, fs_hz, reference).ok();
+    let prefix = housing_prefix(bearing);
+    channel_defs(&defs, &prefix, HOUSING_UNIT)
+        .map(|(k, name, _)| (name, values.as_ref().map(|v| v.entries[k].1)))
         .collect()
 }

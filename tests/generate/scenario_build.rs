@@ -94,3 +94,74 @@ fn the_clearance_moves_the_disk_rim_not_the_casing_bore() {
     }
     assert!(std::sync::Arc::ptr_eq(&reduced[0], &reduced[1]));
 }
+
+/// The housing accelerometers of a recipe on pedestals on a frame read the
+/// pedestals' horizontal acceleration: out of contact and without noise,
+/// each channel's 1X amplitude is Ω² times the pedestal's x amplitude of
+/// the harmonic solution of the mounted rotor, within 1 % (the record's
+/// anti-alias filter passes 1X flat to far better; the rest is the
+/// least-squares fit over a non-integer number of revolutions). On rigid
+/// ground the same channels read their noise floor alone.
+#[test]
+fn housing_accelerometers_read_the_pedestals_acceleration() {
+    use rubgen::pipeline::run_scenario::scenario_sample;
+    use rubgen::solve::Unbalance;
+    use rubgen::solve::harmonic::unbalance_response_dofs;
+    let text = |mounting: &str| {
+        format!(
+            "[recipes.h]\ndescription = \"housings\"\nscenarios = 1\nseed = 5\nmodel = \"rigid-ring\"\n\
+             [recipes.h.operation]\nspeed_hz = 50.0\nunbalance_kgm = 0.01\nunbalance_phase_rad = 0.0\n\
+             [recipes.h.contact]\nclearance_m = 0.05\n\
+             [recipes.h.foundation]\nmounting = \"{mounting}\"\n\
+             [recipes.h.sensors]\nhousing_accelerometers = true\nkeyphasor = false\n\
+             [recipes.h.noise.housing]\nfloor_rms_m_per_s2 = {}\n",
+            if mounting == "rigid-ground" {
+                "0.005"
+            } else {
+                "0.0"
+            }
+        )
+    };
+    let on_frame = RecipeBook::from_toml_str(&text("pedestals-on-frame"), "h.toml").unwrap();
+    let r = on_frame.get("h").unwrap();
+    let s = scenario_sample(r, 0).unwrap();
+    assert_eq!(s.truth.max_nodes_in_contact, 0, "contact-free");
+    assert_eq!(s.signals.housing.len(), 2);
+    let fs = s.measurement.sample_rate_hz;
+    let w = std::f64::consts::TAU * 50.0;
+    // Least-squares 1X amplitude (the record need not hold whole periods).
+    let one_x = |x: &[f64]| {
+        let (mut cc, mut ss, mut cs, mut xc, mut xs) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for (i, v) in x.iter().enumerate() {
+            let (sn, c) = (w * i as f64 / fs).sin_cos();
+            cc += c * c;
+            ss += sn * sn;
+            cs += c * sn;
+            xc += v * c;
+            xs += v * sn;
+        }
+        let det = cc * ss - cs * cs;
+        let (a, b) = ((xc * ss - xs * cs) / det, (xs * cc - xc * cs) / det);
+        a.hypot(b)
+    };
+    let sc = rub_scenario(&s.params, r, &SimExtent::of(&r.output_plan()));
+    let rotor = sc.mounted_rotor();
+    let u = Unbalance {
+        node: 0,
+        magnitude_kgm: 0.01,
+        phase_rad: 0.0,
+    };
+    let q = unbalance_response_dofs(&rotor, &rotor.matrices(), &u, 50.0).unwrap();
+    for (b, signal) in s.signals.housing.iter().enumerate() {
+        let exact = w * w * q[rotor.pedestal_x_dof(b)].norm();
+        let measured = one_x(signal);
+        eprintln!("housing {}: 1X {measured:.5e} vs {exact:.5e} m/s2", b + 1);
+        assert!((measured - exact).abs() < 1e-2 * exact, "housing {}", b + 1);
+    }
+    let ground = RecipeBook::from_toml_str(&text("rigid-ground"), "h.toml").unwrap();
+    let s = scenario_sample(ground.get("h").unwrap(), 0).unwrap();
+    for signal in &s.signals.housing {
+        let rms = (signal.iter().map(|v| v * v).sum::<f64>() / signal.len() as f64).sqrt();
+        assert!((rms / 0.005 - 1.0).abs() < 0.1, "floor alone: rms {rms}");
+    }
+}

@@ -169,6 +169,9 @@ impl Recipe {
         self.noise
             .casing
             .write_out_default_floor(self.sensors.casing_quantity);
+        self.noise
+            .housing
+            .write_out_default_floor(CasingQuantity::Acceleration);
     }
 
     /// The simulation rate, Hz (1 / dt).

@@ -235,6 +235,11 @@ pub struct SensorSpec {
     /// Angle of the keyphasor mark on the shaft, rad (pulse when the shaft
     /// angle passes it).
     pub keyphasor_mark_angle_rad: f64,
+    /// Record an accelerometer on each of the first two bearings' housings
+    /// (horizontal, the x direction; channels `housing1`, `housing2`): the
+    /// housing's absolute acceleration, its pedestal's or the frame's (a
+    /// housing on rigid ground reads its noise floor alone).
+    pub housing_accelerometers: bool,
 }
 
 impl Default for SensorSpec {
@@ -247,6 +252,7 @@ impl Default for SensorSpec {
             casing_quantity: CasingQuantity::Acceleration,
             keyphasor: true,
             keyphasor_mark_angle_rad: 0.0,
+            housing_accelerometers: false,
         }
     }
 }
@@ -358,6 +364,8 @@ pub struct NoiseSpec {
     pub disk: ChannelNoiseSpec,
     /// Casing sensors.
     pub casing: ChannelNoiseSpec,
+    /// Bearing-housing accelerometers (with `sensors.housing_accelerometers`).
+    pub housing: ChannelNoiseSpec,
     /// Disk-probe runout.
     pub runout: Runout,
     /// Slow speed fluctuation.

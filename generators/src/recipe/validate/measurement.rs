@@ -43,6 +43,12 @@ impl Recipe {
         let fs = self.output.sample_rate_hz;
         channel_noise("noise.disk", &n.disk, fs, CasingQuantity::Displacement)?;
         channel_noise("noise.casing", &n.casing, fs, self.sensors.casing_quantity)?;
+        channel_noise(
+            "noise.housing",
+            &n.housing,
+            fs,
+            CasingQuantity::Acceleration,
+        )?;
         for (i, h) in n.runout.harmonics.iter().enumerate() {
             let key = format!("noise.runout.harmonics[{i}]");
             check(h.order >= 1, || {
