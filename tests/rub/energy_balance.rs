@@ -355,3 +355,108 @@ fn v7_jeffcott_flexible_casing_disk_balance() {
     );
     assert!(residual.abs() < V7_TOLERANCE, "residual {residual}");
 }
+
+/// V7 on a frame (V13): the Jeffcott rotor whose disk damper C links the
+/// disk to a frame (mass m_f on k_f, c_f to the ground) that also carries
+/// the ring, in synchronous full annular rub. The rub force acts on the
+/// disk and its reaction on the frame, so the contact's work is
+/// ∫ F_rub·(v − v_f) dt with the disk's velocity relative to the frame,
+/// which the history records; the unbalance works on the absolute velocity
+/// v + v_f, the damper C on the relative one and c_f on the frame's. The
+/// frame's velocity is the central difference of its recorded displacement
+/// (error (Ω dt)²/6 ≈ 2e-4 relative here). Over whole periods of the
+/// periodic state:
+///
+///   ∫ F_unb·(v + v_f) = ∫ C|v|² + ∫ c_f|v_f|² − ∫ F_fric·v,
+///
+/// with the normal part's work ≈ 0 (a potential of the relative position),
+/// to V7's 1 % of the unbalance work; the full relation with the change of
+/// the mechanical energy (disk on the shaft to ground, frame on its spring)
+/// likewise.
+#[test]
+fn v7_jeffcott_on_a_frame_full_annular_rub() {
+    use rubgen::model::rotor::{Bearing, SupportMass};
+    let (m_f, k_f, c_f) = (20.0, 1.2e7, 1.5e3);
+    let mut rotor = jeffcott();
+    rotor.bearings = vec![Bearing::isotropic(1, 0.0, C)];
+    rotor.frame = Some(SupportMass::isotropic(m_f, k_f, c_f));
+    let dt = 5e-5;
+    let steps_per_rev = 360;
+    let speed_hz = 1.0 / (steps_per_rev as f64 * dt);
+    let r = ring(0.0);
+    let sc = RubScenario::builder(rotor, Stator::RigidRing(r), speed_hz)
+        .disk_node(1)
+        .unbalance_kgm(1e-3)
+        .breach_penetration_m(10.0 * r.clearance_m)
+        .integration(jeffcott_integration(dt))
+        .build();
+    let run = simulate(&sc).unwrap();
+    assert!(run.steady_state_reached, "no steady state");
+    assert_eq!(run.truth.periodicity, Periodicity::Period(1));
+    assert!(
+        run.truth.contact_fraction > 0.999,
+        "{}",
+        run.truth.contact_fraction
+    );
+    let h = &run.history;
+    let e = h.len() - 2;
+    let s = e - 20 * steps_per_rev;
+    let v = |i: usize| [h.disk_vx_m_per_s[i], h.disk_vy_m_per_s[i]];
+    let vf = |i: usize| {
+        [
+            (h.frame_x_m[i + 1] - h.frame_x_m[i - 1]) / (2.0 * dt),
+            (h.frame_y_m[i + 1] - h.frame_y_m[i - 1]) / (2.0 * dt),
+        ]
+    };
+    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let unbalance = trapezoid(s, e, dt, |i| {
+        let (a, f) = (v(i), vf(i));
+        dot(
+            [h.unbalance_fx_n[i], h.unbalance_fy_n[i]],
+            [a[0] + f[0], a[1] + f[1]],
+        )
+    });
+    let damping = trapezoid(s, e, dt, |i| C * dot(v(i), v(i)) + c_f * dot(vf(i), vf(i)));
+    let centre = r.geometry.centre_m();
+    let normal = trapezoid(s, e, dt, |i| {
+        let (dx, dy) = (h.disk_x_m[i] - centre[0], h.disk_y_m[i] - centre[1]);
+        let rr = dx.hypot(dy);
+        if h.normal_force_n[i] == 0.0 || rr == 0.0 {
+            return 0.0;
+        }
+        -h.normal_force_n[i] * dot([dx, dy], v(i)) / rr
+    });
+    let rub = trapezoid(s, e, dt, |i| dot([h.rub_fx_n[i], h.rub_fy_n[i]], v(i)));
+    let friction = rub - normal;
+    let energy = |i: usize| {
+        let (a, f) = (v(i), vf(i));
+        let abs_v = [a[0] + f[0], a[1] + f[1]];
+        let abs_x = [
+            h.disk_x_m[i] + h.frame_x_m[i],
+            h.disk_y_m[i] + h.frame_y_m[i],
+        ];
+        0.5 * M * dot(abs_v, abs_v)
+            + 0.5 * K * dot(abs_x, abs_x)
+            + 0.5 * m_f * dot(f, f)
+            + 0.5 * k_f * (h.frame_x_m[i].powi(2) + h.frame_y_m[i].powi(2))
+    };
+    let delta = energy(e) - energy(s);
+    let v7 = (unbalance - (damping - friction)) / unbalance;
+    let full = (unbalance + rub - damping - delta) / unbalance;
+    eprintln!(
+        "V7 on a frame: W_unb {unbalance:.6e} J, damping {damping:.6e} J (frame share {:.3}), \
+         friction {:.6e} J, normal {normal:.2e} J, dE {delta:.2e} J; V7 error {v7:.2e}, full {full:.2e}",
+        trapezoid(s, e, dt, |i| c_f * dot(vf(i), vf(i))) / damping,
+        -friction
+    );
+    assert!(
+        -friction > 0.01 * unbalance,
+        "friction must take a real share"
+    );
+    assert!(v7.abs() < V7_TOLERANCE, "V7 error {v7}");
+    assert!(full.abs() < V7_TOLERANCE, "full residual {full}");
+    assert!(
+        (normal / unbalance).abs() < V7_TOLERANCE,
+        "normal work {normal}"
+    );
+}
