@@ -2,8 +2,9 @@
 //! line, `shards/shard-KKKKK-of-NNNNN.failures.jsonl`), and their streaming
 //! into the `failures` array of `manifest.json`.
 //!
-//! A large recipe records thousands of failed candidates (train-10k: about
-//! 7 500 casing breaches, 10 MB of JSON). Holding them until the manifest is
+//! A large recipe records thousands of failed candidates (train-10k: 7 421
+//! casing breaches with its ranges of 2026-12-17, 1 359 with those of
+//! 2026-12-21 on pedestals on a frame; about 1.4 kB of JSON each). Holding them until the manifest is
 //! written would make the run's memory grow with the scenario count; here
 //! they go from the chunk records to the log one chunk at a time, and from
 //! the logs to the manifest one line at a time.
