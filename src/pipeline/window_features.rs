@@ -88,19 +88,26 @@ fn channel_defs<'a>(
 pub fn feature_columns(recipe: &Recipe) -> Vec<String> {
     let defs = expanded_features();
     let mut out: Vec<String> = defs.iter().map(|(n, d)| disk_name(n, d)).collect();
-    let unit = casing_unit(recipe.sensors.casing_quantity);
-    for &node in &recipe.sensors.casing_nodes {
-        out.extend(
-            defs.iter()
-                .filter(|(n, d)| d.scope == Scope::Channel && n.starts_with("x_"))
-                .map(|(n, d)| with_unit(&format!("{}{}", casing_prefix(node), &n[2..]), d, unit)),
-        );
-    }
-    for b in housing_bearings(recipe) {
-        let prefix = housing_prefix(b);
-        out.extend(channel_defs(&defs, &prefix, HOUSING_UNIT).map(|(_, name, _)| name));
+    let channels = channel_prefixes(recipe);
+    for (prefix, unit) in &channels {
+        out.extend(channel_defs(&defs, prefix, unit).map(|(_, name, _)| name));
     }
     out
+}
+
+/// The single-channel sensors of `recipe`, in column order: each casing
+/// sensor, then each housing accelerometer, as (column prefix, unit).
+fn channel_prefixes(recipe: &Recipe) -> Vec<(String, &'static str)> {
+    let unit = casing_unit(recipe.sensors.casing_quantity);
+    let casing = recipe
+        .sensors
+        .casing_nodes
+        .iter()
+        .map(|&node| (casing_prefix(node), unit));
+    let housing = housing_bearings(recipe)
+        .into_iter()
+        .map(|b| (housing_prefix(b), HOUSING_UNIT));
+    casing.chain(housing).collect()
 }
 
 /// Feature definitions as JSON (name → unit, scope, formula), with the
@@ -118,20 +125,10 @@ pub fn definitions_json(recipe: &Recipe) -> serde_json::Value {
     for (n, d) in &defs {
         map.insert(disk_name(n, d), describe(d, "m"));
     }
-    let unit = casing_unit(recipe.sensors.casing_quantity);
-    for &node in &recipe.sensors.casing_nodes {
-        for (n, d) in defs
-            .iter()
-            .filter(|(n, d)| d.scope == Scope::Channel && n.starts_with("x_"))
-        {
-            let name = with_unit(&format!("{}{}", casing_prefix(node), &n[2..]), d, unit);
-            map.insert(name, describe(d, unit.replace("_per_", "/").as_str()));
-        }
-    }
-    for b in housing_bearings(recipe) {
-        let prefix = housing_prefix(b);
-        for (_, name, d) in channel_defs(&defs, &prefix, HOUSING_UNIT) {
-            map.insert(name, describe(d, "m/s2"));
+    for (prefix, unit) in &channel_prefixes(recipe) {
+        let shown = unit.replace("_per_", "/");
+        for (_, name, d) in channel_defs(&defs, prefix, unit) {
+            map.insert(name, describe(d, &shown));
         }
     }
     let plan = recipe.output_plan();
@@ -185,17 +182,23 @@ pub fn casing_features(
     fs_hz: f64,
     reference: AngleReference<'_>,
 ) -> Vec<(String, Option<f64>)> {
+    channel_features(ex, &casing_prefix(node), unit, signal, fs_hz, reference)
+}
+
+/// The single-channel features of one window of `signal` under the column
+/// prefix `prefix` in `unit` (nulls when `signal` is `None` or refused).
+fn channel_features(
+    ex: &mut FeatureExtractor,
+    prefix: &str,
+    unit: &str,
+    signal: Option<&[f64]>,
+    fs_hz: f64,
+    reference: AngleReference<'_>,
+) -> Vec<(String, Option<f64>)> {
     let defs = expanded_features();
     let values = signal.and_then(|s| ex.compute(s, s, fs_hz, reference).ok());
-    defs.iter()
-        .enumerate()
-        .filter(|(_, (n, d))| d.scope == Scope::Channel && n.starts_with("x_"))
-        .map(|(k, (n, d))| {
-            (
-                with_unit(&format!("{}{}", casing_prefix(node), &n[2..]), d, unit),
-                values.as_ref().map(|v| v.entries[k].1),
-            )
-        })
+    channel_defs(&defs, prefix, unit)
+        .map(|(k, name, _)| (name, values.as_ref().map(|v| v.entries[k].1)))
         .collect()
 }
 
@@ -208,10 +211,6 @@ pub fn housing_features(
     fs_hz: f64,
     reference: AngleReference<'_>,
 ) -> Vec<(String, Option<f64>)> {
-    let defs = expanded_features();
-    let values = ex.compute(signal, signal, fs_hz, reference).ok();
     let prefix = housing_prefix(bearing);
-    channel_defs(&defs, &prefix, HOUSING_UNIT)
-        .map(|(k, name, _)| (name, values.as_ref().map(|v| v.entries[k].1)))
-        .collect()
+    channel_features(ex, &prefix, HOUSING_UNIT, Some(signal), fs_hz, reference)
 }

@@ -220,10 +220,19 @@ impl Propagator {
     /// Sensitivity of output `row` at the end of a step to input `col` at
     /// the end of the step (FOH weight I₂/h): ∂y₁/∂u₁.
     pub fn end_sensitivity(&self, row: usize, col: usize) -> f64 {
+        self.sensitivity(row, col, |m| m.w1)
+    }
+
+    /// Σ_k Re(c̃_row,k b̃_k,col · weight(mode k)): an output's sensitivity
+    /// to an input through one of the FOH weights.
+    fn sensitivity(&self, row: usize, col: usize, weight: fn(&ModeStep) -> c64) -> f64 {
         let n = self.len();
         (0..n)
             .map(|k| {
-                (self.output[row * n + k] * self.input[k * self.inputs + col] * self.modes[k].w1).re
+                (self.output[row * n + k]
+                    * self.input[k * self.inputs + col]
+                    * weight(&self.modes[k]))
+                .re
             })
             .sum()
     }
@@ -517,12 +526,7 @@ impl Propagator {
     /// Sensitivity of output `row` at the end of a step to input `col` at
     /// the start of the step (FOH weight I₁ − I₂/h): ∂y₁/∂u₀.
     pub fn start_sensitivity(&self, row: usize, col: usize) -> f64 {
-        let n = self.len();
-        (0..n)
-            .map(|k| {
-                (self.output[row * n + k] * self.input[k * self.inputs + col] * self.modes[k].w0).re
-            })
-            .sum()
+        self.sensitivity(row, col, |m| m.w0)
     }
 
     /// Add to the kept state of a [`ChainedStep`] over the same modes, just

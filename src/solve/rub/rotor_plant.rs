@@ -69,9 +69,6 @@ type Phasors = (c64, c64);
 /// The outputs of a rotor on a foundation beyond the disk's.
 #[derive(Debug, Clone)]
 struct Foundation {
-    /// Input columns of the unbalance on the disk alone (the rub inputs
-    /// 0, 1 carry the reaction on the frame).
-    separate_unbalance: bool,
     /// End-of-step output rows x, y, vx, vy per unit withheld force at the
     /// start (`start`) and end (`end`) of a step, when the unbalance has
     /// inputs of its own.
@@ -83,6 +80,9 @@ struct Foundation {
     displacement_steady: Vec<Phasors>,
     /// The frame's acceleration (x, y), if there is a frame.
     acceleration: Option<FrameAcceleration>,
+    /// On a frame the unbalance has input columns of its own (2, 3) on the
+    /// disk alone, since the rub inputs 0, 1 carry the reaction on the
+    /// frame.
     has_frame: bool,
     /// The displacement pair of each bearing's housing (its pedestal, or the
     /// frame), `None` for a bearing on the ground.
@@ -191,15 +191,15 @@ impl RotorPlant {
                 (None, false) => None,
             })
             .collect();
-        let foundation = rotor.has_foundation().then(|| Foundation {
-            housing_pairs,
-            ..foundation_taps(
+        let foundation = rotor.has_foundation().then(|| {
+            foundation_taps(
                 &propagator,
                 &sys,
                 &unbalance,
                 omega,
                 mounts.len(),
                 has_frame,
+                housing_pairs,
             )
         });
         Ok(RotorPlant {
@@ -267,9 +267,7 @@ impl RotorPlant {
     /// True when the unbalance (and so the withheld force) has inputs of
     /// its own, apart from the rub force (a rotor on a frame).
     fn separate_unbalance(&self) -> bool {
-        self.foundation
-            .as_ref()
-            .is_some_and(|f| f.separate_unbalance)
+        self.foundation.as_ref().is_some_and(|f| f.has_frame)
     }
 
     /// The input of the rub columns at `t_s`: `f`, plus the withheld force
@@ -328,7 +326,7 @@ impl RotorPlant {
         let deviation = self.chained.advance(state, self.with_withheld(f, t0_s));
         let mut y = self.linear_disk_at(self.phasor(t1_s));
         let w1 = self.withheld(t1_s);
-        if let Some(fd) = self.foundation.as_ref().filter(|f| f.separate_unbalance) {
+        if let Some(fd) = self.foundation.as_ref().filter(|f| f.has_frame) {
             // The withheld force, known at both ends, enters the kept state
             // whole (it is not deferred like the rub force).
             let w0 = self.withheld(t0_s);
@@ -372,7 +370,7 @@ impl RotorPlant {
                 let (plus, minus) = fd.displacement_steady[r];
                 let s = |c: usize| fd.displacement.end_sensitivity(r, c);
                 let mut y = v + (plus * p + minus * p.conj()).re + s(0) * u[0] + s(1) * u[1];
-                if fd.separate_unbalance {
+                if fd.has_frame {
                     let su = fd.displacement_unbalance_end[r];
                     y += su[0] * w[0] + su[1] * w[1];
                 }
@@ -501,7 +499,7 @@ impl RotorPlant {
 
 /// The foundation's taps of a plant whose outputs are the disk's four, the
 /// `mounts` (x, y) displacement pairs, then the frame's velocity pair when
-/// `has_frame`.
+/// `has_frame`; `housing_pairs` names each bearing's housing pair.
 fn foundation_taps(
     propagator: &Propagator,
     sys: &crate::solve::modal::FirstOrderSystem,
@@ -509,6 +507,7 @@ fn foundation_taps(
     omega: f64,
     mounts: usize,
     has_frame: bool,
+    housing_pairs: Vec<Option<usize>>,
 ) -> Foundation {
     let rows: Vec<usize> = (4..4 + 2 * mounts).collect();
     let displacement = propagator.tap(&rows, false);
@@ -561,14 +560,13 @@ fn foundation_taps(
         }
     });
     Foundation {
-        separate_unbalance: has_frame,
         withheld_start,
         withheld_end,
         displacement,
         displacement_steady,
         acceleration,
         has_frame,
-        housing_pairs: Vec::new(),
+        housing_pairs,
         displacement_unbalance_end,
     }
 }
