@@ -150,3 +150,6 @@ pub const FRAME_MASS_KG: f64 = 150.0;
 pub const FRAME_FREQ_HZ: f64 = 150.0;
 /// The frame's damping ratio.
 pub const FRAME_DAMPING_RATIO: f64 = 0.05;
+/// Band of the ambient force on the frame, Hz: from below the slowest
+/// running speed to the top of a casing accelerometer's usual band.
+pub const AMBIENT_BAND_HZ: [f64; 2] = [5.0, 1000.0];

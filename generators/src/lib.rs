@@ -78,6 +78,7 @@
 
 #![warn(missing_docs)]
 
+pub mod ambient;
 pub mod antialias;
 pub mod categories;
 pub mod chain;

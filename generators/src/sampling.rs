@@ -114,10 +114,12 @@ pub enum Slot {
     HousingPinkSnr,
     /// Housing-accelerometer noise floor.
     HousingNoiseFloor,
+    /// RMS of the ambient force on the frame.
+    AmbientForce,
 }
 
 /// Number of slots.
-pub const SLOTS: usize = Slot::HousingNoiseFloor as usize + 1;
+pub const SLOTS: usize = Slot::AmbientForce as usize + 1;
 
 /// The probability levels of one candidate, one per slot.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -267,6 +269,7 @@ impl<'r> Sampler<'r> {
             frame_mass_kg: fo.frame_mass_kg.quantile(u.get(Slot::FrameMass)),
             frame_freq_hz: fo.frame_freq_hz.quantile(u.get(Slot::FrameFreq)),
             frame_damping_ratio: fo.frame_damping_ratio.quantile(u.get(Slot::FrameDamping)),
+            ambient_force_rms_n: fo.ambient_force_rms_n.quantile(u.get(Slot::AmbientForce)),
             casing_inner_radius_m: ca.inner_radius_m.quantile(u.get(Slot::CasingInnerRadius)),
             casing_thickness_m: ca.thickness_m.quantile(u.get(Slot::CasingThickness)),
             casing_length_m: ca.length_m.quantile(u.get(Slot::CasingLength)),

@@ -54,6 +54,9 @@ pub struct ScenarioParams {
     /// Frame damping ratio.
     #[serde(default)]
     pub frame_damping_ratio: f64,
+    /// RMS of the ambient force on the frame in x and in y, N (0: none).
+    #[serde(default)]
+    pub ambient_force_rms_n: f64,
     /// Casing bore (inner) radius, m.
     pub casing_inner_radius_m: f64,
     /// Casing wall thickness, m.
@@ -162,6 +165,7 @@ impl Columns for ScenarioParams {
             col(prefix, "frame_mass_kg", self.frame_mass_kg),
             col(prefix, "frame_freq_hz", self.frame_freq_hz),
             col(prefix, "frame_damping_ratio", self.frame_damping_ratio),
+            col(prefix, "ambient_force_rms_n", self.ambient_force_rms_n),
             col(prefix, "casing_inner_radius_m", self.casing_inner_radius_m),
             col(prefix, "casing_thickness_m", self.casing_thickness_m),
             col(prefix, "casing_length_m", self.casing_length_m),

@@ -57,6 +57,8 @@ pub enum Purpose {
     /// a stream of its own, so the floor leaves the white and pink numbers
     /// of [`Purpose::Noise`] as they were.
     NoiseFloor(u32),
+    /// The ambient force on a scenario's frame.
+    Ambient,
 }
 
 impl Purpose {
@@ -69,6 +71,7 @@ impl Purpose {
             Purpose::SpeedFluctuation => 4,
             Purpose::Split => 5,
             Purpose::NoiseFloor(channel) => (6 << 32) | u64::from(channel),
+            Purpose::Ambient => 7,
         }
     }
 }

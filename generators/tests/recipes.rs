@@ -268,6 +268,18 @@ fn non_physical_foundations_are_refused() {
         append("[recipes.r.foundation]\nframe_stiffness_n_per_m = 1e8"),
         &["frame_stiffness_n_per_m"],
     );
+    refused(
+        append("[recipes.r.foundation]\nambient_force_rms_n = -1.0"),
+        &["foundation.ambient_force_rms_n", "-1", "[0, 1000000]"],
+    );
+    refused(
+        append("[recipes.r.foundation]\nambient_band_hz = [500.0, 50.0]"),
+        &["foundation.ambient_band_hz[1]", "50", "(500, 10000]"],
+    );
+    refused(
+        append("[recipes.r.foundation]\nambient_band_hz = [0.0, 50.0]"),
+        &["foundation.ambient_band_hz[0]", "(0, 10000]"],
+    );
 }
 
 #[test]

@@ -29,7 +29,7 @@ use generators::{Columns, Measurement, Recipe, Sampler, ScenarioParams, Split};
 /// `async_amp_m`, `async_whirl_direction`) and `sync_1x_amp_m` after
 /// `periodicity`; the shaft damping parameters `rotor_alpha_per_s`,
 /// `rotor_beta_s`.
-pub const FEATURES_SCHEMA_VERSION: &str = "3";
+pub const FEATURES_SCHEMA_VERSION: &str = "4";
 
 /// Continuous label columns, in order (see [`label_values`]).
 pub const LABEL_FLOATS: [&str; 12] = [

@@ -13,7 +13,7 @@ use super::failures::Failure;
 use super::labels::window_truth;
 use super::panic_guard::catch_panic;
 use super::rows::{WindowRecord, feature_row};
-use super::scenario_build::{SimExtent, rub_scenario};
+use super::scenario_build::{SimExtent, rub_scenario, with_ambient};
 use super::severity::{in_band, linear_orbit_gap_ratio};
 use super::split_plan::split_of;
 use super::table::Row;
@@ -232,6 +232,7 @@ fn select_candidate(
             continue;
         }
         candidates += 1;
+        let scenario = with_ambient(scenario, &params, ctx.recipe);
         match run_candidate(sim, &scenario) {
             Ok(run) => {
                 let hit = params
@@ -275,7 +276,9 @@ fn recording(
     c: &Candidate,
     split: Split,
 ) -> Result<(Recorded, Measurement, usize), Box<Failure>> {
-    let (p, h, e) = (&c.params, &c.run.history, &ctx.extent);
+    let (p, e) = (&c.params, &ctx.extent);
+    let sensed = c.run.sensed_history();
+    let h = sensed.as_ref();
     let needed = e.needed_samples();
     if h.len() < needed {
         return Err(Box::new(failure(

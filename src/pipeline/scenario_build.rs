@@ -4,8 +4,10 @@
 use crate::contact::{ClearanceGeometry, Friction, RigidRing};
 use crate::model::casing::{BoundaryCondition, CasingParams};
 use crate::model::rotor::{Bearing, Rotor, StructuralDamping, SupportMass};
-use crate::solve::rub::{FlexibleCasing, Integration, RubScenario, Start, Stator};
-use generators::{Model, Mounting, OutputPlan, Recipe, ScenarioParams};
+use crate::solve::rub::{FlexibleCasing, FrameLoad, Integration, RubScenario, Start, Stator};
+use generators::seeding::stream_for_attempt;
+use generators::{Model, Mounting, OutputPlan, Purpose, Recipe, ScenarioParams};
+use std::sync::Arc;
 
 /// How many simulation samples the measurement chain reads, and where the
 /// record sits in them.
@@ -153,6 +155,31 @@ pub fn rub_scenario(p: &ScenarioParams, recipe: &Recipe, extent: &SimExtent) -> 
         })
         .clearance_m(p.clearance_m)
         .build()
+}
+
+/// `scenario` (of `p` under `recipe`, [`rub_scenario`]) with the ambient
+/// force on its frame, when it has a frame and the recipe a positive
+/// ambient level: the band-limited Gaussian force of
+/// [`generators::ambient::ambient_force`] over the whole run on the
+/// solver's grid, drawn from the candidate's own `Purpose::Ambient` stream.
+/// Kept apart from [`rub_scenario`] so that severity screening, which
+/// builds many scenarios per slot, does not synthesise it.
+pub fn with_ambient(mut scenario: RubScenario, p: &ScenarioParams, recipe: &Recipe) -> RubScenario {
+    if scenario.rotor.frame.is_none() || p.ambient_force_rms_n <= 0.0 {
+        return scenario;
+    }
+    let dt_s = scenario.integration.dt_s;
+    let n = (scenario.integration.max_duration_s / dt_s).ceil() as usize + 2;
+    let mut rng = stream_for_attempt(recipe.seed, Purpose::Ambient, p.scenario_index, p.attempt);
+    let samples = generators::ambient::ambient_force(
+        p.ambient_force_rms_n,
+        recipe.foundation.ambient_band_hz,
+        n,
+        dt_s,
+        &mut rng,
+    );
+    scenario.frame_load = Some(Arc::new(FrameLoad::from_samples(dt_s, samples)));
+    scenario
 }
 
 #[cfg(test)]

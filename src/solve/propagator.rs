@@ -498,16 +498,17 @@ impl OutputTap {
     /// [`ChainedStep::advance`], the prediction at the end of the step,
     /// free of the end input.
     pub fn read(&self, zeta: &ChainedState) -> Vec<f64> {
+        (0..self.rows).map(|r| self.read_row(zeta, r)).collect()
+    }
+
+    /// Row `r` of [`Self::read`] alone (no allocation).
+    pub fn read_row(&self, zeta: &ChainedState, r: usize) -> f64 {
         let n = zeta.0.len();
-        (0..self.rows)
-            .map(|r| {
-                self.weights[r * n..(r + 1) * n]
-                    .iter()
-                    .zip(&zeta.0)
-                    .map(|(c, z)| c.re * z.re - c.im * z.im)
-                    .sum()
-            })
-            .collect()
+        self.weights[r * n..(r + 1) * n]
+            .iter()
+            .zip(&zeta.0)
+            .map(|(c, z)| c.re * z.re - c.im * z.im)
+            .sum()
     }
 
     /// ∂(row)_end/∂(input col)_end through the state (feedthrough not

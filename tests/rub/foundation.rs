@@ -13,9 +13,10 @@ use rubgen::model::rotor::{Rotor, SupportMass};
 use rubgen::solve::Unbalance;
 use rubgen::solve::harmonic::unbalance_response_dofs;
 use rubgen::solve::rub::{
-    FlexibleCasing, History, Integration, RubScenario, Start, Stator, simulate,
+    FlexibleCasing, FrameLoad, History, Integration, RubScenario, Start, Stator, simulate,
 };
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 /// The default machine with each bearing in a pedestal (40 kg, its own mode
 /// at 260 Hz) and both pedestals on a frame (150 kg, 110 Hz), 5 % damping
@@ -196,4 +197,179 @@ fn casing_translating_mass_matches_the_shell_closed_form() {
         params.shell_mass_kg()
     );
     assert!((0.9..1.0).contains(&ratio), "ratio {ratio}");
+}
+
+/// The frame load's response (the ambient vibration's path,
+/// `solve::rub::frame_load_response`): a sinusoidal force of 2 kN at
+/// 138 Hz on the frame along x, no unbalance, out of contact. The disk
+/// relative to the frame, the frame and the first housing have the phasors
+/// of the harmonic solution [K − ω²M + iω(C + ΩG)] Q = F e_frame,x at the
+/// load's ω (spinning at Ω), within V5's 0.5 %; the flexible casing's
+/// motion relative to its flange has its kept modes' base-excited response
+/// to the frame's acceleration −ω² Q_frame (as in the test above), within
+/// 0.5 %. The response starts from rest three slowest decay times before the
+/// analysis window; the phasors are taken over its last 69 load periods.
+/// What remains is measured at 6.3e-4 on every row alike: the force the
+/// solver applies is the linear interpolant of the samples (the plant's
+/// first-order hold), whose fundamental is the sampled sinusoid's times
+/// sinc²(f·dt) = 1 − 6.27e-4 at 138 Hz and dt = 0.1 ms.
+#[test]
+fn v13_frame_load_response_matches_its_harmonic_solution() {
+    let (speed_hz, load_hz, amp_n) = (40.0, 138.0, 2000.0);
+    let params = CasingParams::default();
+    let casing =
+        FlexibleCasing::with_defaults(params.clone(), 0.1, ClearanceGeometry::concentric());
+    let (probe, cutoff_hz) = (casing.probe_node, casing.solver_cutoff_hz);
+    let ring = Stator::RigidRing(RigidRing {
+        stiffness_n_per_m: 1e7,
+        clearance_m: 1.0,
+        friction: Friction::coulomb(0.1),
+        geometry: ClearanceGeometry::concentric(),
+    });
+    for (stator, clearance_m, payload_kg) in [
+        (ring, 1.0, 0.0),
+        (Stator::FlexibleCasing(casing), 0.05, params.shell_mass_kg()),
+    ] {
+        let flexible = matches!(stator, Stator::FlexibleCasing(_));
+        let rotor = machine_on_frame();
+        let duration_s = 2.0;
+        let dt_s = Integration::default().dt_s;
+        let samples: Vec<[f64; 2]> = (0..=(duration_s / dt_s) as usize + 1)
+            .map(|k| [amp_n * (TAU * load_hz * k as f64 * dt_s).cos(), 0.0])
+            .collect();
+        let sc = RubScenario::builder(rotor.clone(), stator, speed_hz)
+            .unbalance_kgm(0.0)
+            .clearance_m(clearance_m)
+            .frame_load(Some(Arc::new(FrameLoad::from_samples(dt_s, samples))))
+            .integration(Integration {
+                start: Start::Rest,
+                min_settle_s: duration_s,
+                max_duration_s: duration_s,
+                analysis_revolutions: speed_hz as usize,
+                ..Integration::default()
+            })
+            .build();
+        let run = simulate(&sc).unwrap();
+        let r = run
+            .frame_load_response
+            .as_ref()
+            .expect("a frame load's response");
+        let n = run.history.len();
+        let s = n - (0.5 / dt_s).round() as usize;
+        let t = &run.history.time_s[s..];
+        let p = |x: &[f64]| phasor_of(t, &x[s..], load_hz);
+        // The harmonic solution of the loaded assembly at the load's
+        // frequency.
+        let loaded = rotor.with_frame_payload_kg(payload_kg);
+        let m = loaded.matrices();
+        let (w, spin) = (TAU * load_hz, TAU * speed_hz);
+        let size = m.size();
+        let d = Mat::<c64>::from_fn(size, size, |i, j| {
+            c64::new(
+                m.stiffness[(i, j)] - w * w * m.mass[(i, j)],
+                w * (m.damping[(i, j)] + spin * m.gyroscopic[(i, j)]),
+            )
+        });
+        let f = loaded.frame_x_dof().unwrap();
+        let rhs = Mat::<c64>::from_fn(size, 1, |i, _| {
+            c64::new(if m.dofs[i] == f { amp_n } else { 0.0 }, 0.0)
+        });
+        let sol = d.partial_piv_lu().solve(&rhs);
+        let mut q = vec![c64::new(0.0, 0.0); loaded.dof_count()];
+        for (i, &dof) in m.dofs.iter().enumerate() {
+            q[dof] = sol[(i, 0)];
+        }
+        let what = if flexible { "flexible" } else { "rigid ring" };
+        assert_phasor(&format!("{what}: frame"), p(&r.frame_m[0]), q[f], 5e-3);
+        assert_phasor(
+            &format!("{what}: disk − frame"),
+            p(&r.disk[0]),
+            q[0] - q[f],
+            5e-3,
+        );
+        assert_phasor(
+            &format!("{what}: housing 1"),
+            p(&r.housing_m[0][0]),
+            q[loaded.pedestal_x_dof(0)],
+            5e-3,
+        );
+        if !flexible {
+            continue;
+        }
+        let accel = [q[f] * (-w * w), q[f + 1] * (-w * w)];
+        let reduced = reduced_casing(&params).unwrap();
+        let x_dof = reduced.ring_dof_x(probe);
+        let base =
+            |i: usize| accel[0] * reduced.base_load[(i, 0)] + accel[1] * reduced.base_load[(i, 1)];
+        let (lambda, phi) =
+            sym_generalized_eigen(reduced.stiffness.as_ref(), reduced.mass.as_ref()).unwrap();
+        let nd = reduced.n_dofs();
+        let (alpha, beta) = (reduced.rayleigh_alpha_per_s, reduced.rayleigh_beta_s);
+        let modal: c64 = (0..lambda.len())
+            .filter(|&k| lambda[k] > 0.0 && lambda[k].sqrt() <= TAU * cutoff_hz)
+            .map(|k| {
+                let gamma_a: c64 = (0..nd).map(|i| base(i) * phi[(i, k)]).sum();
+                let denom = c64::new(lambda[k] - w * w, w * (alpha + beta * lambda[k]));
+                -gamma_a / denom * phi[(x_dof, k)]
+            })
+            .sum();
+        let relative: Vec<f64> = r.casing_m[0]
+            .iter()
+            .zip(&r.frame_m[0])
+            .map(|(c, f)| c - f)
+            .collect();
+        assert_phasor(
+            "flexible: casing − frame (kept modes)",
+            p(&relative),
+            modal,
+            5e-3,
+        );
+    }
+}
+
+/// The frame load reaches the sensors only: the run's own history and its
+/// ground truth are those of the same run without it (the contact is solved
+/// without the ambient motion, docs/design.md "Ambient vibration"), and the
+/// sensed history is the history plus the response.
+#[test]
+fn frame_load_leaves_the_history_and_truth_and_adds_to_the_sensed_signals() {
+    let ring = Stator::RigidRing(RigidRing {
+        stiffness_n_per_m: 1e7,
+        clearance_m: 1e-3,
+        friction: Friction::coulomb(0.1),
+        geometry: ClearanceGeometry::concentric(),
+    });
+    let dt_s = Integration::default().dt_s;
+    let samples: Vec<[f64; 2]> = (0..12_000)
+        .map(|k| {
+            let t = k as f64 * dt_s;
+            [
+                300.0 * (TAU * 211.0 * t).sin(),
+                200.0 * (TAU * 97.0 * t).cos(),
+            ]
+        })
+        .collect();
+    let build = |load: Option<Arc<FrameLoad>>| {
+        RubScenario::builder(machine_on_frame(), ring.clone(), 45.0)
+            .unbalance_kgm(0.05)
+            .frame_load(load)
+            .integration(Integration::up_to(1.0))
+            .build()
+    };
+    let plain = simulate(&build(None)).unwrap();
+    let loaded = simulate(&build(Some(Arc::new(FrameLoad::from_samples(
+        dt_s, samples,
+    )))))
+    .unwrap();
+    assert_eq!(plain.history, loaded.history);
+    assert_eq!(plain.truth, loaded.truth);
+    assert!(plain.frame_load_response.is_none());
+    let r = loaded.frame_load_response.as_ref().unwrap();
+    let sensed = loaded.sensed_history();
+    let k = loaded.history.len() - 1;
+    assert_eq!(
+        sensed.frame_x_m[k],
+        loaded.history.frame_x_m[k] + r.frame_m[0][k]
+    );
+    assert!(r.frame_m[0][k] != 0.0);
 }

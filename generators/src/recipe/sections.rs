@@ -69,6 +69,14 @@ pub struct FoundationSpec {
     pub frame_freq_hz: Distribution,
     /// The frame's damping ratio.
     pub frame_damping_ratio: Distribution,
+    /// RMS of the ambient force on the frame, N, in x and in y each: the
+    /// vibration the machine's surroundings (process flow, neighbouring
+    /// machines, the floor) put into its frame, as a band-limited Gaussian
+    /// force (docs/design.md, "Ambient vibration"). 0 (the default): none.
+    pub ambient_force_rms_n: Distribution,
+    /// The ambient force's band, Hz: flat spectrum from the first to the
+    /// second value, nothing outside.
+    pub ambient_band_hz: [f64; 2],
 }
 
 impl Default for FoundationSpec {
@@ -81,6 +89,8 @@ impl Default for FoundationSpec {
             frame_mass_kg: Distribution::fixed(d::FRAME_MASS_KG),
             frame_freq_hz: Distribution::fixed(d::FRAME_FREQ_HZ),
             frame_damping_ratio: Distribution::fixed(d::FRAME_DAMPING_RATIO),
+            ambient_force_rms_n: Distribution::fixed(0.0),
+            ambient_band_hz: d::AMBIENT_BAND_HZ,
         }
     }
 }

@@ -251,6 +251,15 @@ impl CasingPlant {
         self.end_displacement_row_sum_max = row_sum_max(&self.end_displacement);
     }
 
+    /// The longest decay time 1/|Re λ| of the kept modes, s (from each
+    /// mode's step factor e^{λh}).
+    pub fn slowest_decay_s(&self, dt_s: f64) -> f64 {
+        self.modes
+            .iter()
+            .map(|m| dt_s / m.e.norm().ln().abs())
+            .fold(0.0, f64::max)
+    }
+
     /// The casing at rest.
     pub fn rest(&self) -> ModalState {
         ModalState(vec![c64::new(0.0, 0.0); self.kept_modes])

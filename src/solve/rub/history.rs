@@ -80,9 +80,7 @@ impl Sample {
             self.casing_m[0] + m.frame_m[0],
             self.casing_m[1] + m.frame_m[1],
         ];
-        for (h, v) in self.housings_m.iter_mut().zip(&m.housings_m) {
-            *h = *v;
-        }
+        self.housings_m = m.housings_m;
         self
     }
 }

@@ -84,6 +84,7 @@ impl Recorder {
             truth,
             stats: self.stats,
             end,
+            frame_load_response: None,
         }
     }
 }

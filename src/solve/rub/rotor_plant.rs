@@ -17,11 +17,15 @@
 //! mass), and the plant's disk outputs are the disk *relative to the
 //! frame* — what the contact law needs, and what a proximity probe mounted
 //! on the casing reads. The unbalance and the ramp's withheld force then
-//! enter through inputs of their own, on the disk alone. The frame's and
-//! pedestals' absolute motion and the frame's acceleration are read with
-//! [`OutputTap`]s ([`Foundation`]).
+//! enter through inputs of their own, on the disk alone, and a known force
+//! history on the frame ([`FrameLoad`], the ambient vibration of the
+//! surroundings) through two more, on the frame: the *known inputs*, whose
+//! whole first-order-hold contribution enters the kept state at each step
+//! (columns [`KNOWN_COLS`]). The frame's and pedestals' absolute motion and
+//! the frame's acceleration are read with [`OutputTap`]s ([`Foundation`]).
 
 use super::error::RubError;
+use super::frame_load::FrameLoad;
 use super::scenario::RubScenario;
 use super::unbalance_ramp::UnbalanceRamp;
 use crate::model::rotor::{DOFS_PER_NODE, Rotor};
@@ -30,6 +34,13 @@ use crate::solve::propagator::{
     ChainedState, ChainedStep, ModalState, OutputTap, Propagator, SinusoidDrive,
 };
 use faer::c64;
+use std::sync::Arc;
+
+/// The input columns of the known inputs on a frame: the withheld
+/// unbalance force on the disk (x, y), then the frame load (x, y).
+const KNOWN_COLS: [usize; KNOWN] = [2, 3, 4, 5];
+/// Number of known inputs on a frame.
+const KNOWN: usize = 4;
 
 /// Disk position and velocity (x, y, vx, vy).
 pub type DiskState = [f64; 4];
@@ -61,6 +72,8 @@ pub struct RotorPlant {
     ramp: Option<UnbalanceRamp>,
     /// The pedestals and frame, when the rotor stands on them.
     foundation: Option<Foundation>,
+    /// The known force history on the frame, if any.
+    frame_load: Option<Arc<FrameLoad>>,
 }
 
 /// Linear steady-state phasors (P, M) of one output: y = Re(P e^{iΩt} + M e^{−iΩt}).
@@ -69,11 +82,12 @@ type Phasors = (c64, c64);
 /// The outputs of a rotor on a foundation beyond the disk's.
 #[derive(Debug, Clone)]
 struct Foundation {
-    /// End-of-step output rows x, y, vx, vy per unit withheld force at the
-    /// start (`start`) and end (`end`) of a step, when the unbalance has
-    /// inputs of its own.
-    withheld_start: [[f64; 2]; 4],
-    withheld_end: [[f64; 2]; 4],
+    /// End-of-step output rows x, y, vx, vy per unit known input
+    /// ([`KNOWN_COLS`]) at the start (`start`) and end (`end`) of a step, on
+    /// a frame (zero without one: the withheld force then shares the rub
+    /// columns).
+    known_start: [[f64; KNOWN]; 4],
+    known_end: [[f64; KNOWN]; 4],
     /// Absolute displacement rows: the frame's (x, y) if any, then each
     /// pedestal's (x, y).
     displacement: OutputTap,
@@ -82,13 +96,11 @@ struct Foundation {
     acceleration: Option<FrameAcceleration>,
     /// On a frame the unbalance has input columns of its own (2, 3) on the
     /// disk alone, since the rub inputs 0, 1 carry the reaction on the
-    /// frame.
+    /// frame; the frame load has columns 4, 5.
     has_frame: bool,
     /// The displacement pair of each bearing's housing (its pedestal, or the
     /// frame), `None` for a bearing on the ground.
     housing_pairs: Vec<Option<usize>>,
-    /// ∂(displacement rows)_end / ∂(unbalance inputs)_end.
-    displacement_unbalance_end: Vec<[f64; 2]>,
 }
 
 /// The frame's acceleration as a tap of its velocity rows.
@@ -99,20 +111,20 @@ struct FrameAcceleration {
     /// ∂a_end/∂(rub force on the disk)_end: through the state and the
     /// direct feedthrough (the reaction acting on the frame's mass).
     rub_sensitivity: [[f64; 2]; 2],
-    /// ∂a_end/∂(withheld unbalance force)_end, likewise.
-    unbalance_sensitivity: [[f64; 2]; 2],
+    /// The direct feedthrough of the known inputs ([`KNOWN_COLS`]) to the
+    /// acceleration (their state part is in the kept state already).
+    known_feedthrough: [[f64; KNOWN]; 2],
 }
 
-/// The absolute motion of the foundation at one instant, m.
-#[derive(Debug, Clone, Default, PartialEq)]
+/// The absolute motion of the foundation at one instant, m: what the
+/// history records of it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct FoundationMotion {
     /// The frame's displacement (zero without a frame).
     pub frame_m: [f64; 2],
-    /// Each pedestal's displacement.
-    pub pedestals_m: Vec<[f64; 2]>,
-    /// Each bearing's housing displacement: its pedestal's, or the frame's
-    /// (zero on the ground).
-    pub housings_m: Vec<[f64; 2]>,
+    /// The first two bearings' housing displacements: each its pedestal's,
+    /// or the frame's (zero on the ground, or without such a bearing).
+    pub housings_m: [[f64; 2]; 2],
 }
 
 impl RotorPlant {
@@ -138,8 +150,9 @@ impl RotorPlant {
         };
         let (rel_x, rel_y) = (relative(dx, 0), relative(dy, 1));
         let mut inputs = vec![rel_x.clone(), rel_y.clone()];
-        if frame.is_some() {
+        if let Some(f) = frame {
             inputs.extend([vec![(dx, 1.0)], vec![(dy, 1.0)]]);
+            inputs.extend([vec![(f, 1.0)], vec![(f + 1, 1.0)]]);
         }
         let mut outputs = vec![
             (rel_x.clone(), Measured::Displacement),
@@ -168,7 +181,7 @@ impl RotorPlant {
         let f = c64::from_polar(unbalance_kgm * omega * omega, unbalance_phase_rad);
         let zero = c64::new(0.0, 0.0);
         let unbalance_inputs = if frame.is_some() {
-            vec![zero, zero, f, f * c64::new(0.0, -1.0)]
+            vec![zero, zero, f, f * c64::new(0.0, -1.0), zero, zero]
         } else {
             vec![f, f * c64::new(0.0, -1.0)]
         };
@@ -215,11 +228,14 @@ impl RotorPlant {
             unbalance_phase_rad,
             ramp: None,
             foundation,
+            frame_load: None,
         })
     }
 
     /// The plant of `scenario`: its rotor, rubbing disk, speed, unbalance
-    /// and step, on the scenario's [`RubScenario::mounted_rotor`].
+    /// and step, on the scenario's [`RubScenario::mounted_rotor`]. (The
+    /// scenario's frame load is added to the run by superposition,
+    /// [`Self::load_only`].)
     pub fn of(scenario: &RubScenario) -> Result<Self, RubError> {
         RotorPlant::new(
             &scenario.mounted_rotor(),
@@ -229,6 +245,43 @@ impl RotorPlant {
             scenario.unbalance_phase_rad,
             scenario.integration.dt_s,
         )
+    }
+
+    /// The same plant driven by the known force history `load` on its frame
+    /// alone: no unbalance (nor its ramp), so that from rest its outputs are
+    /// the response to the load. A rotor without a frame has no input for
+    /// it and stays at rest ([`RubScenario::validate`] refuses that case).
+    pub fn load_only(&self, load: Arc<FrameLoad>) -> Self {
+        let zero = c64::new(0.0, 0.0);
+        let mut p = self.clone();
+        p.steady_outputs = [(zero, zero); 4];
+        p.unbalance_phasor = zero;
+        p.unbalance_force_n = 0.0;
+        p.ramp = None;
+        if let Some(fd) = p.foundation.as_mut() {
+            fd.displacement_steady.fill((zero, zero));
+            if let Some(acc) = fd.acceleration.as_mut() {
+                acc.steady = [(zero, zero); 2];
+            }
+        }
+        p.frame_load = Some(load);
+        p
+    }
+
+    /// The longest decay time 1/|Re λ| of the plant's modes, s.
+    pub fn slowest_decay_s(&self) -> f64 {
+        self.propagator
+            .eigenvalues()
+            .iter()
+            .map(|l| 1.0 / l.re.abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// The run state at rest with no force on the disk (of a
+    /// [`Self::load_only`] plant: the deviation from a zero steady state).
+    pub fn rest_run_state(&self) -> ChainedState {
+        let rest = ModalState(vec![c64::new(0.0, 0.0); self.propagator.len()]);
+        self.chained.deferred(&rest, [0.0; 2])
     }
 
     /// Largest disk radius of the linear steady orbit, m, over `samples`
@@ -262,6 +315,14 @@ impl RotorPlant {
         }
         let f = self.full_unbalance_force_at(self.phasor(t_s));
         [k * f[0], k * f[1]]
+    }
+
+    /// The known inputs at `t_s` ([`KNOWN_COLS`]): the withheld force, then
+    /// the frame load.
+    fn known(&self, t_s: f64) -> [f64; KNOWN] {
+        let w = self.withheld(t_s);
+        let l = self.frame_load.as_ref().map_or([0.0; 2], |l| l.at(t_s));
+        [w[0], w[1], l[0], l[1]]
     }
 
     /// True when the unbalance (and so the withheld force) has inputs of
@@ -320,28 +381,28 @@ impl RotorPlant {
     /// t0 + h, free of the end rub force. The end rub force, once solved,
     /// acts on the disk through [`Self::end_sensitivity`] and enters the
     /// state with the next step. The ramp's withheld force is part of the
-    /// input at both ends.
+    /// input at both ends, and so is the frame load.
     pub fn advance(&self, state: &mut ChainedState, f: [f64; 2], t0_s: f64) -> DiskState {
         let t1_s = t0_s + self.step_s();
         let deviation = self.chained.advance(state, self.with_withheld(f, t0_s));
         let mut y = self.linear_disk_at(self.phasor(t1_s));
-        let w1 = self.withheld(t1_s);
         if let Some(fd) = self.foundation.as_ref().filter(|f| f.has_frame) {
-            // The withheld force, known at both ends, enters the kept state
-            // whole (it is not deferred like the rub force).
-            let w0 = self.withheld(t0_s);
+            // The known inputs, known at both ends, enter the kept state
+            // whole (they are not deferred like the rub force).
+            let (u0, u1) = (self.known(t0_s), self.known(t1_s));
             for (v, (d, (s0, s1))) in y.iter_mut().zip(
                 deviation
                     .iter()
-                    .zip(fd.withheld_start.iter().zip(&fd.withheld_end)),
+                    .zip(fd.known_start.iter().zip(&fd.known_end)),
             ) {
-                *v += d + s0[0] * w0[0] + s0[1] * w0[1] + s1[0] * w1[0] + s1[1] * w1[1];
+                *v += d + dot(s0, &u0) + dot(s1, &u1);
             }
-            for (col, (a, b)) in [(2, (w0[0], w1[0])), (3, (w0[1], w1[1]))] {
-                self.propagator.add_known_input(state, col, a, b);
+            for (j, &col) in KNOWN_COLS.iter().enumerate() {
+                self.propagator.add_known_input(state, col, u0[j], u1[j]);
             }
             return y;
         }
+        let w1 = self.withheld(t1_s);
         for (row, (v, d)) in y.iter_mut().zip(deviation).enumerate() {
             let s = &self.end_sensitivity[row];
             *v += d + s[0] * w1[0] + s[1] * w1[1];
@@ -360,37 +421,27 @@ impl RotorPlant {
     ) -> Option<FoundationMotion> {
         let fd = self.foundation.as_ref()?;
         let p = self.phasor(t1_s);
-        let w = self.withheld(t1_s);
         let u = self.with_withheld(f, t1_s);
-        let raw = fd.displacement.read(state);
-        let rows: Vec<f64> = raw
-            .iter()
-            .enumerate()
-            .map(|(r, v)| {
-                let (plus, minus) = fd.displacement_steady[r];
-                let s = |c: usize| fd.displacement.end_sensitivity(r, c);
-                let mut y = v + (plus * p + minus * p.conj()).re + s(0) * u[0] + s(1) * u[1];
-                if fd.has_frame {
-                    let su = fd.displacement_unbalance_end[r];
-                    y += su[0] * w[0] + su[1] * w[1];
-                }
-                y
-            })
-            .collect();
-        let pairs: Vec<[f64; 2]> = rows.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
-        let (frame_m, pedestals_m) = if fd.has_frame {
-            (pairs[0], pairs[1..].to_vec())
-        } else {
-            ([0.0; 2], pairs.clone())
+        // The kept state holds the known inputs whole; only the deferred
+        // end input (the rub force, with the withheld force without a
+        // frame) is added through the end sensitivities.
+        let row = |r: usize| {
+            let (plus, minus) = fd.displacement_steady[r];
+            let s = |c: usize| fd.displacement.end_sensitivity(r, c);
+            fd.displacement.read_row(state, r)
+                + (plus * p + minus * p.conj()).re
+                + s(0) * u[0]
+                + s(1) * u[1]
         };
-        let housings_m = fd
-            .housing_pairs
-            .iter()
-            .map(|h| h.map_or([0.0; 2], |i| pairs[i]))
-            .collect();
+        let pair = |i: usize| [row(2 * i), row(2 * i + 1)];
+        let frame_m = if fd.has_frame { pair(0) } else { [0.0; 2] };
+        let housings_m = std::array::from_fn(|b| match fd.housing_pairs.get(b) {
+            Some(Some(0)) if fd.has_frame => frame_m,
+            Some(Some(i)) => pair(*i),
+            _ => [0.0; 2],
+        });
         Some(FoundationMotion {
             frame_m,
-            pedestals_m,
             housings_m,
         })
     }
@@ -407,12 +458,12 @@ impl RotorPlant {
         let fd = self.foundation.as_ref()?;
         let acc = fd.acceleration.as_ref()?;
         let p = self.phasor(t1_s);
-        let w = self.withheld(t1_s);
-        let raw = acc.tap.read(state);
+        let known = self.known(t1_s);
         Some(std::array::from_fn(|r| {
             let (plus, minus) = acc.steady[r];
-            let su = acc.unbalance_sensitivity[r];
-            raw[r] + (plus * p + minus * p.conj()).re + su[0] * w[0] + su[1] * w[1]
+            acc.tap.read_row(state, r)
+                + (plus * p + minus * p.conj()).re
+                + dot(&acc.known_feedthrough[r], &known)
         }))
     }
 
@@ -515,21 +566,17 @@ fn foundation_taps(
         .iter()
         .map(|&r| propagator.sinusoid_output_phasors(unbalance, r))
         .collect();
-    let unbalance_cols = |r: usize, f: &dyn Fn(usize, usize) -> f64| -> [f64; 2] {
+    let known_cols = |r: usize, f: &dyn Fn(usize, usize) -> f64| -> [f64; KNOWN] {
         if has_frame {
-            [f(r, 2), f(r, 3)]
+            KNOWN_COLS.map(|c| f(r, c))
         } else {
-            [0.0; 2]
+            [0.0; KNOWN]
         }
     };
-    let displacement_unbalance_end = rows
-        .iter()
-        .map(|&r| unbalance_cols(r, &|r, c| propagator.end_sensitivity(r, c)))
-        .collect();
-    let withheld_start =
-        std::array::from_fn(|r| unbalance_cols(r, &|r, c| propagator.start_sensitivity(r, c)));
-    let withheld_end =
-        std::array::from_fn(|r| unbalance_cols(r, &|r, c| propagator.end_sensitivity(r, c)));
+    let known_start =
+        std::array::from_fn(|r| known_cols(r, &|r, c| propagator.start_sensitivity(r, c)));
+    let known_end =
+        std::array::from_fn(|r| known_cols(r, &|r, c| propagator.end_sensitivity(r, c)));
     let acceleration = has_frame.then(|| {
         let v_rows = [4 + 2 * mounts, 5 + 2 * mounts];
         let tap = propagator.tap(&v_rows, true);
@@ -545,28 +592,30 @@ fn foundation_taps(
                 .map(|i| sys.c[(row, i)] * sys.b[(i, col)])
                 .sum()
         };
-        let sens = |cols: [usize; 2]| -> [[f64; 2]; 2] {
-            std::array::from_fn(|r| {
-                std::array::from_fn(|j| {
-                    tap.end_sensitivity(r, cols[j]) + feedthrough(v_rows[r], cols[j])
-                })
-            })
-        };
+        let rub_sensitivity = std::array::from_fn(|r| {
+            std::array::from_fn(|j| tap.end_sensitivity(r, j) + feedthrough(v_rows[r], j))
+        });
+        let known_feedthrough =
+            std::array::from_fn(|r| KNOWN_COLS.map(|c| feedthrough(v_rows[r], c)));
         FrameAcceleration {
-            rub_sensitivity: sens([0, 1]),
-            unbalance_sensitivity: sens([2, 3]),
+            rub_sensitivity,
+            known_feedthrough,
             tap,
             steady,
         }
     });
     Foundation {
-        withheld_start,
-        withheld_end,
+        known_start,
+        known_end,
         displacement,
         displacement_steady,
         acceleration,
         has_frame,
         housing_pairs,
-        displacement_unbalance_end,
     }
+}
+
+/// Σ aⱼ bⱼ.
+fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

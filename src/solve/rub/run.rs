@@ -15,6 +15,7 @@ use super::casing_plant::CasingPlant;
 use super::continuation::{self, RunEnd};
 use super::error::RubError;
 use super::flexible::{self, FlexibleRun};
+use super::frame_load_response::{CasingProbe, FrameLoadResponse, frame_load_response};
 use super::ground_truth::GroundTruth;
 use super::history::History;
 use super::rigid_ring_step;
@@ -67,6 +68,22 @@ pub struct RubRun {
     /// The state at the end, for a run at another speed to continue from
     /// ([`simulate_from`]).
     pub end: RunEnd,
+    /// The machine's response to the scenario's frame load
+    /// ([`RubScenario::frame_load`]), by superposition; `None` without one.
+    /// The history and the ground truth leave it out (they describe the
+    /// rub); the sensors see it ([`Self::sensed_history`]).
+    pub frame_load_response: Option<FrameLoadResponse>,
+}
+
+impl RubRun {
+    /// The history as the machine's sensors see it: with the response to
+    /// the frame load added, when there is one.
+    pub fn sensed_history(&self) -> std::borrow::Cow<'_, History> {
+        match &self.frame_load_response {
+            Some(r) => std::borrow::Cow::Owned(r.added_to(&self.history)),
+            None => std::borrow::Cow::Borrowed(&self.history),
+        }
+    }
 }
 
 /// Run a scenario to steady state and analyse its window.
@@ -108,9 +125,13 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
     };
     let plant = plant.with_ramp(ramp);
     let scenario = &settling_past(scenario, ramp);
+    let load = scenario.frame_load.as_ref();
     match &scenario.stator {
         Stator::RigidRing(ring) => {
-            rigid_ring_step::run(scenario, &plant, ring, disk_radius_m, initial)
+            let mut run = rigid_ring_step::run(scenario, &plant, ring, disk_radius_m, initial)?;
+            run.frame_load_response = load
+                .map(|l| frame_load_response(run.history.len(), run.window_start, &plant, None, l));
+            Ok(run)
         }
         Stator::FlexibleCasing(c) => {
             let reduced = reduced_casing(&c.params)?;
@@ -139,7 +160,7 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
                 }
                 _ => None,
             };
-            flexible::run(FlexibleRun {
+            let mut run = flexible::run(FlexibleRun {
                 scenario,
                 rotor: &plant,
                 casing: &casing,
@@ -147,7 +168,15 @@ fn run(scenario: &RubScenario, from: Option<&RunEnd>) -> Result<RubRun, RubError
                 disk_radius_m,
                 initial,
                 stator_start,
-            })
+            })?;
+            run.frame_load_response = load.map(|l| {
+                let probe = CasingProbe {
+                    casing: &casing,
+                    node: c.probe_node,
+                };
+                frame_load_response(run.history.len(), run.window_start, &plant, Some(probe), l)
+            });
+            Ok(run)
         }
     }
 }

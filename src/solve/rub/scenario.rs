@@ -14,10 +14,12 @@
 
 use super::defaults;
 use super::error::{RubError, check};
+use super::frame_load::FrameLoad;
 use super::steady::SteadySettings;
 use crate::contact::{ClearanceGeometry, Friction, RigidRing};
 use crate::model::casing::CasingParams;
 use crate::model::rotor::{Disk, Rotor};
+use std::sync::Arc;
 
 /// Default time step, s: 100 steps per revolution at 100 Hz and ≈ 120 steps
 /// per period of the ≈ 80 Hz contact-constrained mode. V8 (halving the step)
@@ -168,6 +170,9 @@ pub struct RubScenario {
     /// Penetration beyond which the run stops as a casing breach, m
     /// (default: the radial clearance, i.e. a whirl radius of twice it).
     pub breach_penetration_m: f64,
+    /// A known force history on the frame (the ambient vibration of the
+    /// machine's surroundings), `None` for none. Needs a rotor on a frame.
+    pub frame_load: Option<Arc<FrameLoad>>,
 }
 
 impl RubScenario {
@@ -234,7 +239,18 @@ impl RubScenario {
                 check("solver_cutoff_hz", c.solver_cutoff_hz, 1.0, 1e6)?;
             }
         }
-        check("breach_penetration_m", self.breach_penetration_m, 0.0, 10.0)
+        check("breach_penetration_m", self.breach_penetration_m, 0.0, 10.0)?;
+        if let Some(load) = &self.frame_load {
+            if self.rotor.frame.is_none() {
+                return Err(RubError::InvalidParameter {
+                    name: "frame_load".into(),
+                    value: "a force history".into(),
+                    allowed: "none on a rotor without a frame (the load acts on the frame)".into(),
+                });
+            }
+            check("frame_load.dt_s", load.dt_s(), 1e-9, 1.0)?;
+        }
+        Ok(())
     }
 
     /// Radial clearance between the disk rim and the stator when
@@ -289,6 +305,7 @@ impl RubScenario {
             integration: Integration::default(),
             clearance_m: None,
             breach_penetration_m: None,
+            frame_load: None,
         }
     }
 }
@@ -307,6 +324,7 @@ pub struct RubScenarioBuilder {
     integration: Integration,
     clearance_m: Option<f64>,
     breach_penetration_m: Option<f64>,
+    frame_load: Option<Arc<FrameLoad>>,
 }
 
 impl RubScenarioBuilder {
@@ -350,6 +368,13 @@ impl RubScenarioBuilder {
         self
     }
 
+    /// A known force history on the frame (default none): see
+    /// [`RubScenario::frame_load`].
+    pub fn frame_load(mut self, load: Option<Arc<FrameLoad>>) -> Self {
+        self.frame_load = load;
+        self
+    }
+
     /// The scenario (not yet validated: [`RubScenario::validate`], which
     /// [`crate::solve::rub::simulate`] calls, names any parameter out of range).
     pub fn build(self) -> RubScenario {
@@ -362,6 +387,7 @@ impl RubScenarioBuilder {
             stator: self.stator,
             integration: self.integration,
             breach_penetration_m: 0.0,
+            frame_load: self.frame_load,
         };
         if let Some(c) = self.clearance_m {
             sc.set_clearance_m(c);

@@ -97,6 +97,25 @@ impl Recipe {
                 "an underdamped support",
             )?;
         }
+        dist(
+            "foundation.ambient_force_rms_n",
+            &f.ambient_force_rms_n,
+            range(0.0, true, 1e6, true),
+            "a force RMS is not negative; beyond 1 MN it is no longer the surroundings",
+        )?;
+        let [low_hz, high_hz] = f.ambient_band_hz;
+        scalar(
+            "foundation.ambient_band_hz[0]",
+            low_hz,
+            range(0.0, false, 1e4, true),
+            "the band's lower edge is a positive frequency",
+        )?;
+        scalar(
+            "foundation.ambient_band_hz[1]",
+            high_hz,
+            range(low_hz, false, 1e4, true),
+            "the band's upper edge lies above its lower edge",
+        )?;
         Ok(())
     }
 
