@@ -147,19 +147,8 @@ fn v13_casing_on_the_frame_follows_its_base_excited_harmonic_solution() {
     let x_dof = reduced.ring_dof_x(probe);
     let load =
         |i: usize| accel[0] * reduced.base_load[(i, 0)] + accel[1] * reduced.base_load[(i, 1)];
-    // The kept modes' response.
-    let (lambda, phi) =
-        sym_generalized_eigen(reduced.stiffness.as_ref(), reduced.mass.as_ref()).unwrap();
+    let modal = kept_modes_base_response(&params, probe, cutoff_hz, accel, w);
     let n = reduced.n_dofs();
-    let (alpha, beta) = (reduced.rayleigh_alpha_per_s, reduced.rayleigh_beta_s);
-    let modal: c64 = (0..lambda.len())
-        .filter(|&k| lambda[k] > 0.0 && lambda[k].sqrt() <= TAU * cutoff_hz)
-        .map(|k| {
-            let gamma_a: c64 = (0..n).map(|i| load(i) * phi[(i, k)]).sum();
-            let denom = c64::new(lambda[k] - w * w, w * (alpha + beta * lambda[k]));
-            -gamma_a / denom * phi[(x_dof, k)]
-        })
-        .sum();
     // The whole reduced casing's response.
     let d = Mat::<c64>::from_fn(n, n, |i, j| {
         c64::new(
@@ -180,6 +169,37 @@ fn v13_casing_on_the_frame_follows_its_base_excited_harmonic_solution() {
     assert_phasor("casing − frame (kept modes)", p(&relative), modal, 5e-3);
     assert_phasor("casing − frame (whole reduction)", p(&relative), full, 0.1);
     assert_phasor("casing (absolute)", p(&h.casing_x_m), q[f] + full, 5e-3);
+}
+
+/// The x displacement of ring node `probe` of the casing `params` relative
+/// to its flange, from each kept mode's (natural frequency up to
+/// `cutoff_hz`) closed-form response to the harmonic flange acceleration
+/// `accel` (x, y phasors) at ω = `w`: η_k = −Γ_k·a / (ω_k² − ω² +
+/// iω(α + βω_k²)), Γ_k = φ_kᵀ L the mode's participation in a rigid
+/// translation (`ReducedCasing::base_load`), φ_k mass-normalised.
+fn kept_modes_base_response(
+    params: &CasingParams,
+    probe: usize,
+    cutoff_hz: f64,
+    accel: [c64; 2],
+    w: f64,
+) -> c64 {
+    let reduced = reduced_casing(params).unwrap();
+    let x_dof = reduced.ring_dof_x(probe);
+    let load =
+        |i: usize| accel[0] * reduced.base_load[(i, 0)] + accel[1] * reduced.base_load[(i, 1)];
+    let (lambda, phi) =
+        sym_generalized_eigen(reduced.stiffness.as_ref(), reduced.mass.as_ref()).unwrap();
+    let n = reduced.n_dofs();
+    let (alpha, beta) = (reduced.rayleigh_alpha_per_s, reduced.rayleigh_beta_s);
+    (0..lambda.len())
+        .filter(|&k| lambda[k] > 0.0 && lambda[k].sqrt() <= TAU * cutoff_hz)
+        .map(|k| {
+            let gamma_a: c64 = (0..n).map(|i| load(i) * phi[(i, k)]).sum();
+            let denom = c64::new(lambda[k] - w * w, w * (alpha + beta * lambda[k]));
+            -gamma_a / denom * phi[(x_dof, k)]
+        })
+        .sum()
 }
 
 /// The shell's translating mass in the reduction (rᵀ M r over the free
@@ -297,22 +317,7 @@ fn v13_frame_load_response_matches_its_harmonic_solution() {
             continue;
         }
         let accel = [q[f] * (-w * w), q[f + 1] * (-w * w)];
-        let reduced = reduced_casing(&params).unwrap();
-        let x_dof = reduced.ring_dof_x(probe);
-        let base =
-            |i: usize| accel[0] * reduced.base_load[(i, 0)] + accel[1] * reduced.base_load[(i, 1)];
-        let (lambda, phi) =
-            sym_generalized_eigen(reduced.stiffness.as_ref(), reduced.mass.as_ref()).unwrap();
-        let nd = reduced.n_dofs();
-        let (alpha, beta) = (reduced.rayleigh_alpha_per_s, reduced.rayleigh_beta_s);
-        let modal: c64 = (0..lambda.len())
-            .filter(|&k| lambda[k] > 0.0 && lambda[k].sqrt() <= TAU * cutoff_hz)
-            .map(|k| {
-                let gamma_a: c64 = (0..nd).map(|i| base(i) * phi[(i, k)]).sum();
-                let denom = c64::new(lambda[k] - w * w, w * (alpha + beta * lambda[k]));
-                -gamma_a / denom * phi[(x_dof, k)]
-            })
-            .sum();
+        let modal = kept_modes_base_response(&params, probe, cutoff_hz, accel, w);
         let relative: Vec<f64> = r.casing_m[0]
             .iter()
             .zip(&r.frame_m[0])
