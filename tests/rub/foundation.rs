@@ -37,13 +37,17 @@ const UNBALANCE: Unbalance = Unbalance {
     phase_rad: 0.4,
 };
 
-/// A contact-free run of `rotor` against `stator` from rest at `speed_hz`
-/// for `duration_s`; the last 20 revolutions of its history.
-fn linear_run(rotor: Rotor, stator: Stator, clearance_m: f64, speed_hz: f64) -> History {
-    let duration_s = 3.0;
-    let sc = RubScenario::builder(rotor, stator, speed_hz)
-        .unbalance_kgm(UNBALANCE.magnitude_kgm)
-        .unbalance_phase_rad(UNBALANCE.phase_rad)
+/// A run of `rotor` against `stator` (radial clearance `clearance_m`) from
+/// rest at `speed_hz` for exactly `duration_s`, the last second its
+/// analysis window.
+fn from_rest(
+    rotor: Rotor,
+    stator: Stator,
+    clearance_m: f64,
+    speed_hz: f64,
+    duration_s: f64,
+) -> rubgen::solve::rub::RubScenarioBuilder {
+    RubScenario::builder(rotor, stator, speed_hz)
         .clearance_m(clearance_m)
         .integration(Integration {
             start: Start::Rest,
@@ -52,6 +56,24 @@ fn linear_run(rotor: Rotor, stator: Stator, clearance_m: f64, speed_hz: f64) -> 
             analysis_revolutions: speed_hz as usize,
             ..Integration::default()
         })
+}
+
+/// The rigid ring 1 m away: a stator the disk never reaches.
+fn far_ring() -> Stator {
+    Stator::RigidRing(RigidRing {
+        stiffness_n_per_m: 1e7,
+        clearance_m: 1.0,
+        friction: Friction::coulomb(0.1),
+        geometry: ClearanceGeometry::concentric(),
+    })
+}
+
+/// A contact-free run of `rotor` against `stator` from rest at `speed_hz`
+/// for 3 s; the last 20 revolutions of its history.
+fn linear_run(rotor: Rotor, stator: Stator, clearance_m: f64, speed_hz: f64) -> History {
+    let sc = from_rest(rotor, stator, clearance_m, speed_hz, 3.0)
+        .unbalance_kgm(UNBALANCE.magnitude_kgm)
+        .unbalance_phase_rad(UNBALANCE.phase_rad)
         .build();
     let run = simulate(&sc).unwrap();
     assert_eq!(run.truth.max_nodes_in_contact, 0, "a contact-free run");
@@ -90,12 +112,7 @@ fn assert_phasor(what: &str, measured: c64, exact: c64, tol: f64) {
 fn v13_rotor_on_a_frame_matches_its_harmonic_solution() {
     let rotor = machine_on_frame();
     let speed_hz = 40.0;
-    let ring = Stator::RigidRing(RigidRing {
-        stiffness_n_per_m: 1e7,
-        clearance_m: 1.0,
-        friction: Friction::coulomb(0.1),
-        geometry: ClearanceGeometry::concentric(),
-    });
+    let ring = far_ring();
     let h = linear_run(rotor.clone(), ring, 1.0, speed_hz);
     let q = unbalance_response_dofs(&rotor, &rotor.matrices(), &UNBALANCE, speed_hz).unwrap();
     let frame = rotor.frame_x_dof().unwrap();
@@ -240,12 +257,7 @@ fn v13_frame_load_response_matches_its_harmonic_solution() {
     let casing =
         FlexibleCasing::with_defaults(params.clone(), 0.1, ClearanceGeometry::concentric());
     let (probe, cutoff_hz) = (casing.probe_node, casing.solver_cutoff_hz);
-    let ring = Stator::RigidRing(RigidRing {
-        stiffness_n_per_m: 1e7,
-        clearance_m: 1.0,
-        friction: Friction::coulomb(0.1),
-        geometry: ClearanceGeometry::concentric(),
-    });
+    let ring = far_ring();
     for (stator, clearance_m, payload_kg) in [
         (ring, 1.0, 0.0),
         (Stator::FlexibleCasing(casing), 0.05, params.shell_mass_kg()),
@@ -257,17 +269,9 @@ fn v13_frame_load_response_matches_its_harmonic_solution() {
         let samples: Vec<[f64; 2]> = (0..=(duration_s / dt_s) as usize + 1)
             .map(|k| [amp_n * (TAU * load_hz * k as f64 * dt_s).cos(), 0.0])
             .collect();
-        let sc = RubScenario::builder(rotor.clone(), stator, speed_hz)
+        let sc = from_rest(rotor.clone(), stator, clearance_m, speed_hz, duration_s)
             .unbalance_kgm(0.0)
-            .clearance_m(clearance_m)
             .frame_load(Some(Arc::new(FrameLoad::from_samples(dt_s, samples))))
-            .integration(Integration {
-                start: Start::Rest,
-                min_settle_s: duration_s,
-                max_duration_s: duration_s,
-                analysis_revolutions: speed_hz as usize,
-                ..Integration::default()
-            })
             .build();
         let run = simulate(&sc).unwrap();
         let r = run

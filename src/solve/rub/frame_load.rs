@@ -44,19 +44,6 @@ impl FrameLoad {
         }
         [a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])]
     }
-
-    /// Per-axis RMS of the samples, N.
-    pub fn rms_n(&self) -> [f64; 2] {
-        let n = self.samples_n.len().max(1) as f64;
-        let ms = |axis: usize| {
-            self.samples_n
-                .iter()
-                .map(|s| s[axis] * s[axis])
-                .sum::<f64>()
-                / n
-        };
-        [ms(0).sqrt(), ms(1).sqrt()]
-    }
 }
 
 #[cfg(test)]
