@@ -135,6 +135,12 @@ pub const MAX_ATTEMPTS: u32 = 8;
 /// next draw is simulated regardless (each costs one frequency-domain
 /// solve of the rotor, microseconds).
 pub const SCREEN_DRAWS: u32 = 200;
+/// Consecutive slots (global indices `g·G .. (g+1)·G`) whose candidates a
+/// rejection-balanced recipe with `keep_any` shares: a multiple of the four
+/// regime classes, so every group holds the same quota of each target when
+/// all four are aimed at, and small enough that a group's held runs stay
+/// a few tens of MB.
+pub const KEEP_ANY_GROUP_SLOTS: u64 = 16;
 
 /// Pedestal mass, kg, when a recipe mounts the rotor on pedestals on a
 /// frame and leaves the key out: of the order of the rotor's own mass per

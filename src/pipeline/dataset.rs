@@ -57,7 +57,9 @@ pub struct GenerateOptions {
     pub threads: Option<usize>,
     /// Keep finished chunks of an interrupted run.
     pub resume: bool,
-    /// Scenarios per chunk (does not change the data).
+    /// Scenarios per chunk (does not change the data; rounded up to a
+    /// multiple of the recipe's groups of slots filled together,
+    /// [`GenerateOptions::chunk_size`]).
     pub chunk_scenarios: u64,
     /// Write the waveform table (also on when the recipe asks for it).
     pub waveforms: bool,
@@ -67,6 +69,15 @@ pub struct GenerateOptions {
 }
 
 impl GenerateOptions {
+    /// The chunk size used for `recipe`: `chunk_scenarios` rounded up to a
+    /// multiple of the slots its rejection balancing fills together
+    /// ([`generators::Balance::group_slots`]), so that no group spans two
+    /// chunks.
+    pub fn chunk_size(&self, recipe: &Recipe) -> u64 {
+        let g = recipe.balance.group_slots().max(1);
+        self.chunk_scenarios.max(1).div_ceil(g) * g
+    }
+
     /// Whether the waveform table is written for `recipe`.
     pub fn waveforms_on(&self, recipe: &Recipe) -> bool {
         self.waveforms || recipe.output.waveforms
@@ -151,7 +162,7 @@ fn work_state(job: &Job, o: &GenerateOptions) -> WorkState {
         recipe: job.name.into(),
         recipe_toml: job.recipe_toml.clone(),
         shard: o.shard,
-        chunk_scenarios: o.chunk_scenarios,
+        chunk_scenarios: o.chunk_size(job.recipe),
         waveforms: o.waveforms_on(job.recipe),
         schema_version: FEATURES_SCHEMA_VERSION.into(),
     }
@@ -447,7 +458,8 @@ pub fn generate(
     ctx.waveforms = waveforms;
     let tables = tables(job.recipe, waveforms);
     let names: Vec<&str> = tables.iter().map(|(t, _)| *t).collect();
-    let plan = chunks_of(range.clone(), o.chunk_scenarios);
+    let chunk_scenarios = o.chunk_size(job.recipe);
+    let plan = chunks_of(range.clone(), chunk_scenarios);
     // Only the counts are kept per chunk: the failures stay in the chunk
     // records on disk until they are written out.
     let mut counts = Counts::default();
@@ -473,7 +485,7 @@ pub fn generate(
     } else {
         Resumed::Fresh
     };
-    let window = (SLOT_WINDOW_CHUNKS * o.chunk_scenarios) as usize;
+    let window = (SLOT_WINDOW_CHUNKS * chunk_scenarios) as usize;
     run_chunks(&ctx, &pool, &todo, window, progress, |c, r, results| {
         let rec = write_chunk(&work, c, r, results, &tables)?;
         counts.add_slots(&rec.slots, rec.failures.len());

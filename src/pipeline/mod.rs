@@ -45,6 +45,7 @@ pub mod run_scenario;
 pub mod run_summary;
 pub mod scenario_build;
 pub mod severity;
+pub mod slot_group;
 pub mod slot_pool;
 pub mod split_plan;
 pub mod sweep;

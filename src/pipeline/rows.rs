@@ -3,7 +3,7 @@
 //! one row in the same column order.
 //!
 //! Columns, in order: identifiers (`scenario_id`, `group_id`, `split`,
-//! `window_idx`, `attempt`, `fs_hz`, `speed_hz`, `window_start_s`); every
+//! `window_idx`, `attempt`, `source_slot`, `fs_hz`, `speed_hz`, `window_start_s`); every
 //! sampled parameter (SI, unit in the name) and the categorical ones
 //! (`model`, `casing_boundary_condition`, `clearance_config`) and balance
 //! bookkeeping; the labels of the window (`regime` + `regime_code`,
@@ -29,7 +29,8 @@ use generators::{Columns, Measurement, Recipe, Sampler, ScenarioParams, Split};
 /// `async_amp_m`, `async_whirl_direction`) and `sync_1x_amp_m` after
 /// `periodicity`; the shaft damping parameters `rotor_alpha_per_s`,
 /// `rotor_beta_s`.
-pub const FEATURES_SCHEMA_VERSION: &str = "4";
+/// 5: `source_slot` after `attempt` (rejection balancing's `keep_any`).
+pub const FEATURES_SCHEMA_VERSION: &str = "5";
 
 /// Continuous label columns, in order (see [`label_values`]).
 pub const LABEL_FLOATS: [&str; 12] = [
@@ -167,6 +168,7 @@ fn features_columns(recipe: &Recipe) -> Vec<(ColumnRole, ColumnDef)> {
             def("split", dict(&SPLIT_VALUES)),
             def("window_idx", Kind::Int64),
             def("attempt", Kind::Int64),
+            def("source_slot", Kind::Int64),
         ],
     );
     add(Setting, vec![def("fs_hz", Kind::Float64)]);
@@ -252,6 +254,9 @@ pub struct WindowRecord<'a> {
     pub features: Vec<(String, Option<f64>)>,
     /// Linear orbit-to-gap ratio ρ of the scenario (NaN if unknown).
     pub linear_orbit_gap_ratio: f64,
+    /// The slot whose parameter stream drew the candidate (`scenario_id`
+    /// unless rejection balancing kept it for another slot of its group).
+    pub source_slot: u64,
 }
 
 /// One features row.
@@ -263,6 +268,7 @@ pub fn feature_row(r: &WindowRecord) -> Row {
         ("split".into(), cell::cat(r.split.as_str())),
         ("window_idx".into(), cell::i(r.window_idx as i64)),
         ("attempt".into(), cell::i(i64::from(p.attempt))),
+        ("source_slot".into(), cell::i(r.source_slot as i64)),
         ("fs_hz".into(), cell::f(r.measurement.sample_rate_hz)),
         ("speed_hz".into(), cell::f(p.speed_hz)),
         ("window_start_s".into(), cell::f(r.window_start_s)),

@@ -13,8 +13,8 @@ use super::failures::Failure;
 use super::labels::window_truth;
 use super::panic_guard::catch_panic;
 use super::rows::{WindowRecord, feature_row};
-use super::scenario_build::{SimExtent, rub_scenario, with_ambient};
-use super::severity::{in_band, linear_orbit_gap_ratio};
+use super::scenario_build::SimExtent;
+use super::slot_group::{Selection, group_of, select_group};
 use super::split_plan::split_of;
 use super::table::Row;
 use super::waveforms::{WindowSignals, waveform_row};
@@ -25,9 +25,8 @@ use crate::solve::rub::{RubError, RubRun, RubScenario, simulate};
 use features::FeatureExtractor;
 use generators::chain::{Motion, Recorded, record};
 use generators::windows::window_ranges;
-use generators::{
-    Balance, Measurement, Model, Recipe, Sampler, ScenarioParams, Split, rejection_target,
-};
+use generators::{Measurement, Model, Recipe, Sampler, ScenarioParams, Split};
+use std::ops::Range;
 
 /// What one slot produced.
 #[derive(Debug, Clone)]
@@ -88,7 +87,7 @@ const PANIC_KIND: &str = "solver_error";
 
 /// How a candidate is simulated: [`simulate`] (tests substitute a solver
 /// that panics).
-type Simulator<'s> = &'s dyn Fn(&RubScenario) -> Result<RubRun, RubError>;
+pub(super) type Simulator<'s> = &'s dyn Fn(&RubScenario) -> Result<RubRun, RubError>;
 
 fn failure_kind(e: &RubError) -> &'static str {
     match e {
@@ -99,15 +98,21 @@ fn failure_kind(e: &RubError) -> &'static str {
     }
 }
 
-struct Candidate {
-    params: ScenarioParams,
-    measurement: Measurement,
-    run: RubRun,
+/// A simulated candidate.
+pub(super) struct Candidate {
+    /// Its parameters (under the identity of the slot that keeps it).
+    pub params: ScenarioParams,
+    /// The measurement applied to it.
+    pub measurement: Measurement,
+    /// The run.
+    pub run: RubRun,
     /// Linear orbit-to-gap ratio ρ ([`super::severity`]); NaN if unknown.
-    severity: f64,
+    pub severity: f64,
+    /// The slot whose parameter stream drew it.
+    pub source_slot: u64,
 }
 
-fn failure(p: &ScenarioParams, split: Split, kind: &str, reason: String) -> Failure {
+pub(super) fn failure(p: &ScenarioParams, split: Split, kind: &str, reason: String) -> Failure {
     Failure {
         scenario_id: p.scenario_index,
         attempt: p.attempt,
@@ -121,7 +126,7 @@ fn failure(p: &ScenarioParams, split: Split, kind: &str, reason: String) -> Fail
 /// The draw `draw` of slot `index`: from the target class's proposal when
 /// the recipe has one (keeping the slot's own balance bookkeeping, which
 /// depends on the slot only), else from the recipe itself.
-fn draw_params(
+pub(super) fn draw_params(
     ctx: &RunContext,
     proposal: Option<&Sampler>,
     index: u64,
@@ -138,41 +143,44 @@ fn draw_params(
     }
 }
 
-/// Runs slot `index`.
-pub fn run_slot(ctx: &RunContext, index: u64, ex: &mut FeatureExtractor) -> SlotResult {
-    run_slot_with(ctx, index, ex, &simulate)
-}
-
-/// One candidate's run under the panic guard, or the kind and reason of
-/// its failure.
-fn run_candidate(sim: Simulator, scenario: &RubScenario) -> Result<RubRun, (&'static str, String)> {
-    match catch_panic("solver", || sim(scenario)) {
-        Ok(Ok(run)) => Ok(run),
-        Ok(Err(e)) => Err((failure_kind(&e), e.to_string())),
-        Err(reason) => Err((PANIC_KIND, reason)),
-    }
-}
-
-/// [`run_slot`] with the simulator `sim`.
-fn run_slot_with(
+/// Runs the slots of `group` (a group of [`generators::Balance::group_slots`] slots,
+/// see [`super::slot_group`]) end to end, in slot order.
+pub fn run_group(
     ctx: &RunContext,
-    index: u64,
+    group: Range<u64>,
+    ex: &mut FeatureExtractor,
+) -> Vec<SlotResult> {
+    run_group_with(ctx, group, ex, &simulate)
+}
+
+/// [`run_group`] with the simulator `sim`.
+fn run_group_with(
+    ctx: &RunContext,
+    group: Range<u64>,
     ex: &mut FeatureExtractor,
     sim: Simulator,
-) -> SlotResult {
-    let split = split_of(ctx.recipe, index);
-    let (kept, failures, candidates) = select_candidate(ctx, index, split, sim);
+) -> Vec<SlotResult> {
+    select_group(ctx, group, sim)
+        .into_iter()
+        .map(|s| slot_result(ctx, s, ex))
+        .collect()
+}
+
+/// The rows of a slot's kept candidate, or the failure of its measurement
+/// and feature stage.
+fn slot_result(ctx: &RunContext, s: Selection, ex: &mut FeatureExtractor) -> SlotResult {
     let mut result = SlotResult {
-        index,
-        split,
+        index: s.index,
+        split: s.split,
         rows: Vec::new(),
         waveform_rows: Vec::new(),
-        failures,
+        failures: s.failures,
         regime: None,
-        candidates,
+        candidates: s.candidates,
         target_met: None,
     };
-    if let Some(c) = kept {
+    if let Some(c) = s.kept {
+        let split = s.split;
         let rows = catch_panic("the measurement and feature stage", || {
             rows_of(ctx, &c, split, ex)
         })
@@ -181,11 +189,7 @@ fn run_slot_with(
             Ok((rows, waveform_rows)) => {
                 result.waveform_rows = waveform_rows;
                 result.regime = Some(c.run.truth.regime.as_str());
-                result.target_met = c
-                    .params
-                    .balance_target
-                    .as_deref()
-                    .map(|t| t == c.run.truth.regime.as_str());
+                result.target_met = s.target_met;
                 result.rows = rows;
             }
             Err(f) => result.failures.push(*f),
@@ -194,66 +198,17 @@ fn run_slot_with(
     result
 }
 
-/// The candidates of slot `index`, simulated until one is kept: the kept
-/// candidate (None if all failed), the failed ones, and how many were
-/// simulated.
-fn select_candidate(
-    ctx: &RunContext,
-    index: u64,
-    split: Split,
+/// One candidate's run under the panic guard, or the kind and reason of
+/// its failure.
+pub(super) fn run_candidate(
     sim: Simulator,
-) -> (Option<Candidate>, Vec<Failure>, u32) {
-    let attempts = match &ctx.recipe.balance {
-        Balance::Rejection { max_attempts, .. } => (*max_attempts).max(1),
-        _ => 1,
-    };
-    let target = rejection_target(&ctx.recipe.balance, index);
-    let band = target.and_then(|t| ctx.recipe.balance.severity_band(t));
-    let proposal = target.and_then(|t| ctx.proposals.get(t));
-    let mut screen_left = if band.is_some() {
-        ctx.recipe.balance.screen_draws()
-    } else {
-        0
-    };
-    let mut failures = Vec::new();
-    let mut kept: Option<Candidate> = None;
-    let mut candidates = 0;
-    let mut draw = 0u32;
-    while candidates < attempts {
-        let params = draw_params(ctx, proposal, index, draw);
-        draw += 1;
-        let scenario = rub_scenario(&params, ctx.recipe, &ctx.extent);
-        let severity = linear_orbit_gap_ratio(&scenario).unwrap_or(f64::NAN);
-        if let Some(b) = band
-            && screen_left > 0
-            && !in_band(severity, b)
-        {
-            screen_left -= 1;
-            continue;
-        }
-        candidates += 1;
-        let scenario = with_ambient(scenario, &params, ctx.recipe);
-        match run_candidate(sim, &scenario) {
-            Ok(run) => {
-                let hit = params
-                    .balance_target
-                    .as_deref()
-                    .is_none_or(|t| t == run.truth.regime.as_str());
-                let measurement = ctx.sampler.measurement(index, params.attempt);
-                kept = Some(Candidate {
-                    params,
-                    measurement,
-                    run,
-                    severity,
-                });
-                if hit {
-                    break;
-                }
-            }
-            Err((kind, reason)) => failures.push(failure(&params, split, kind, reason)),
-        }
+    scenario: &RubScenario,
+) -> Result<RubRun, (&'static str, String)> {
+    match catch_panic("solver", || sim(scenario)) {
+        Ok(Ok(run)) => Ok(run),
+        Ok(Err(e)) => Err((failure_kind(&e), e.to_string())),
+        Err(reason) => Err((PANIC_KIND, reason)),
     }
-    (kept, failures, candidates)
 }
 
 /// The measurement actually applied: on the flexible casing the solver
@@ -349,9 +304,17 @@ pub struct ScenarioSample {
 pub fn scenario_sample(recipe: &Recipe, index: u64) -> Result<ScenarioSample, String> {
     let ctx = RunContext::new(recipe);
     let split = split_of(recipe, index);
-    let (kept, failures, _) = select_candidate(&ctx, index, split, &simulate);
-    let Some(c) = kept else {
-        let reasons: Vec<String> = failures.iter().map(|f| f.reason.clone()).collect();
+    let group = group_of(index, recipe.balance.group_slots(), recipe.scenarios);
+    let selection = select_group(&ctx, group.clone(), &simulate)
+        .into_iter()
+        .nth((index - group.start) as usize)
+        .expect("a slot's group holds it");
+    let Some(c) = selection.kept else {
+        let reasons: Vec<String> = selection
+            .failures
+            .iter()
+            .map(|f| f.reason.clone())
+            .collect();
         return Err(format!("every candidate failed: {}", reasons.join("; ")));
     };
     let (signals, measurement, _) = recording(&ctx, &c, split).map_err(|f| f.reason.clone())?;
@@ -452,6 +415,7 @@ fn rows_of(
             angle_reference,
             clipped_samples: rec.clipped_samples,
             linear_orbit_gap_ratio: c.severity,
+            source_slot: c.source_slot,
             features: feats,
         }));
     }
@@ -476,14 +440,14 @@ mod tests {
         panic!("boom at step 17")
     }
 
-    /// The guarded path is the one `run_slot` (and so `generate`) takes:
+    /// The guarded path is the one `run_group` (and so `generate`) takes:
     /// a solver that panics leaves a failure record, the slot returns.
     #[test]
     fn a_candidate_that_panics_is_recorded_as_a_failure() {
         let recipe = rigid_ring_recipe();
         let ctx = RunContext::new(&recipe);
         let mut ex = FeatureExtractor::new();
-        let r = run_slot_with(&ctx, 1, &mut ex, &panicking_solver);
+        let r = run_group_with(&ctx, 1..2, &mut ex, &panicking_solver).remove(0);
         assert!(r.rows.is_empty() && r.waveform_rows.is_empty());
         assert_eq!((r.candidates, r.regime, r.target_met), (1, None, None));
         assert_eq!(r.failures.len(), 1);
@@ -507,7 +471,7 @@ mod tests {
         };
         let recipe = rigid_ring_recipe();
         let ctx = RunContext::new(&recipe);
-        let r = run_slot_with(&ctx, 0, &mut FeatureExtractor::new(), &scenario_error);
+        let r = run_group_with(&ctx, 0..1, &mut FeatureExtractor::new(), &scenario_error).remove(0);
         assert_eq!(r.failures[0].kind, "non_finite");
     }
 }

@@ -1,5 +1,7 @@
 //! Runs the slots of a shard's chunks on the thread pool without a barrier
-//! between chunks.
+//! between chunks, one task per group of slots filled together
+//! ([`super::slot_group`]; one slot per group unless the recipe keeps
+//! misses for other slots).
 //!
 //! Running one chunk at a time leaves a core idle at the end of every chunk
 //! while the chunk's slowest slot finishes (a flexible-casing slot with
@@ -11,14 +13,16 @@
 //! on which thread ran it or when, so the output is the same as chunk by
 //! chunk.
 
-use super::run_scenario::{RunContext, SlotResult, run_slot};
+use super::run_scenario::{RunContext, SlotResult, run_group};
+use super::slot_group::group_of;
 use features::FeatureExtractor;
 use std::collections::BTreeMap;
 use std::ops::Range;
 use std::sync::{Mutex, mpsc};
 
-/// A finished slot: (position of its chunk in the plan, slot index, result).
-type Finished = (usize, u64, SlotResult);
+/// A finished group: (position of its chunk in the plan, the results of
+/// its slots in the chunk).
+type Finished = (usize, Vec<SlotResult>);
 
 /// The chunks whose slots are running or waiting for the rest of their chunk.
 struct Pending<'a> {
@@ -30,19 +34,22 @@ struct Pending<'a> {
 }
 
 impl Pending<'_> {
-    /// Waits for one slot; hands its chunk to `done` if that completes it.
+    /// Waits for one group; hands its chunk to `done` if that completes it.
     fn receive<E>(
         &mut self,
         rx: &mpsc::Receiver<Finished>,
         done: &mut impl FnMut(u64, Range<u64>, Vec<SlotResult>) -> Result<(), E>,
     ) -> Result<(), E> {
-        let (pos, index, result) = rx.recv().expect("every spawned slot sends its result");
+        let (pos, results) = rx.recv().expect("every spawned group sends its results");
         let (chunk, range) = &self.chunks[pos];
         let slots = self
             .slots
             .get_mut(&pos)
             .expect("a spawned chunk is pending");
-        slots[(index - range.start) as usize] = Some(result);
+        for result in results {
+            let k = (result.index - range.start) as usize;
+            slots[k] = Some(result);
+        }
         if slots.iter().all(Option::is_some) {
             let results: Vec<SlotResult> = self
                 .slots
@@ -56,6 +63,19 @@ impl Pending<'_> {
         }
         Ok(())
     }
+}
+
+/// The groups of slots overlapping `range`, each clipped to the recipe.
+fn groups_in(ctx: &RunContext, range: &Range<u64>) -> Vec<Range<u64>> {
+    let (g, n) = (ctx.recipe.balance.group_slots(), ctx.recipe.scenarios);
+    let mut groups: Vec<Range<u64>> = Vec::new();
+    let mut i = range.start;
+    while i < range.end {
+        let group = group_of(i, g, n);
+        i = group.end;
+        groups.push(group);
+    }
+    groups
 }
 
 /// Runs the slots of `chunks` ((chunk number, slot indices), in order) on
@@ -89,24 +109,28 @@ pub fn run_chunks<E>(
         'spawn: for (pos, (_, range)) in chunks.iter().enumerate() {
             let n = (range.end - range.start) as usize;
             pending.slots.insert(pos, (0..n).map(|_| None).collect());
-            for index in range.clone() {
+            for group in groups_in(ctx, range) {
+                let here = group.start.max(range.start)..group.end.min(range.end);
                 while pending.held >= window {
                     outcome = pending.receive(&rx, &mut done);
                     if outcome.is_err() {
                         break 'spawn;
                     }
                 }
-                pending.held += 1;
+                pending.held += (here.end - here.start) as usize;
                 let (tx, extractors) = (tx.clone(), &extractors);
                 scope.spawn_fifo(move |_| {
                     let worker = rayon::current_thread_index().unwrap_or(0);
                     let mut ex = extractors[worker % extractors.len()]
                         .lock()
                         .unwrap_or_else(|poisoned| poisoned.into_inner());
-                    let result = run_slot(ctx, index, &mut ex);
-                    progress(1);
+                    let results: Vec<SlotResult> = run_group(ctx, group, &mut ex)
+                        .into_iter()
+                        .filter(|r| here.contains(&r.index))
+                        .collect();
+                    progress(results.len() as u64);
                     // The receiver outlives the scope; a send cannot fail.
-                    let _ = tx.send((pos, index, result));
+                    let _ = tx.send((pos, results));
                 });
             }
         }

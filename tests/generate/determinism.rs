@@ -78,25 +78,42 @@ fn one_and_two_threads_give_identical_files() {
 /// while a shard is missing.
 #[test]
 fn shards_together_equal_the_unsharded_run() {
-    let d = scratch("shards");
+    shards_match_the_whole("small", &[]);
+}
+
+/// The same under rejection balancing with misses kept for other slots
+/// (`keep-any`, cut to 40 slots): its groups of 16 slots are filled
+/// together, and the shard boundaries (slots 13 and 26) cut the first two
+/// groups, which each shard then simulates whole to keep its own slots.
+#[test]
+fn shards_of_a_keep_any_recipe_equal_the_unsharded_run() {
+    shards_match_the_whole("keep-any", &["--scenarios", "40"]);
+}
+
+/// `recipe` of `small_recipes()` generated whole (2 threads) and in three
+/// shards (1 thread, chunks of 5): identical rows, counts and failures,
+/// and finalize refuses while a shard is missing.
+fn shards_match_the_whole(recipe: &str, extra: &[&str]) {
+    let d = scratch(&format!("shards-{recipe}"));
     let (whole, sharded) = (d.join("whole"), d.join("sharded"));
     let recipes = small_recipes();
     let r = recipes.to_str().unwrap();
-    rubgen_ok(&[
+    let whole_args = [
         "generate",
-        "small",
+        recipe,
         "--recipes",
         r,
         "--out",
         whole.to_str().unwrap(),
         "--threads",
         "2",
-    ]);
+    ];
+    rubgen_ok(&[&whole_args[..], extra].concat());
     for k in 0..3 {
         let shard = format!("{k}/3");
-        rubgen_ok(&[
+        let shard_args = [
             "generate",
-            "small",
+            recipe,
             "--recipes",
             r,
             "--out",
@@ -107,7 +124,8 @@ fn shards_together_equal_the_unsharded_run() {
             "1",
             "--chunk-scenarios",
             "5",
-        ]);
+        ];
+        rubgen_ok(&[&shard_args[..], extra].concat());
         if k == 1 {
             let out = rubgen(&["finalize", sharded.to_str().unwrap()]);
             assert_eq!(

@@ -108,7 +108,7 @@ def test_footer_metadata_holds_the_recipe(datasets, name):
         assert recipe["scenarios"] == manifest["scenarios"]
         assert recipe["seed"] == manifest["seed"] == int(md[b"rubgen.seed"])
         assert md[b"rubgen.recipe_name"].decode() == name
-        assert md[b"rubgen.schema_version"] == b"4"
+        assert md[b"rubgen.schema_version"] == b"5"
         taxonomy = json.loads(md[b"rubgen.label_taxonomy"])
         assert taxonomy["regime"]["values"] == REGIMES
         defs = json.loads(md[b"rubgen.feature_definitions"])

@@ -467,6 +467,14 @@ pub enum Balance {
         /// [`crate::Recipe::proposal_recipes`].
         #[serde(default)]
         proposals: std::collections::BTreeMap<String, toml::Table>,
+        /// Keep a candidate that misses its slot's target for another slot
+        /// of the same group of [`crate::defaults::KEEP_ANY_GROUP_SLOTS`]
+        /// slots whose target it hit, when both targets draw from the same
+        /// distribution (the same proposal and the same severity band), so
+        /// that the kept candidates of each class keep the distribution
+        /// rejection gives (docs/dataset.md, "Class balance").
+        #[serde(default = "default_keep_any")]
+        keep_any: bool,
     },
 }
 
@@ -476,6 +484,47 @@ impl Balance {
         match self {
             Balance::Rejection { severity_bands, .. } => severity_bands.get(class).copied(),
             _ => None,
+        }
+    }
+
+    /// The slots that share candidates (see `keep_any`): groups of
+    /// [`crate::defaults::KEEP_ANY_GROUP_SLOTS`] when the recipe balances
+    /// by rejection with `keep_any` on and two of its classes draw alike
+    /// ([`Balance::same_draws`]); otherwise every slot on its own (1).
+    pub fn group_slots(&self) -> u64 {
+        match self {
+            Balance::Rejection {
+                classes, keep_any, ..
+            } if *keep_any => {
+                let shared = classes.iter().enumerate().any(|(i, a)| {
+                    classes[i + 1..]
+                        .iter()
+                        .any(|b| a != b && self.same_draws(a, b))
+                });
+                if shared { d::KEEP_ANY_GROUP_SLOTS } else { 1 }
+            }
+            _ => 1,
+        }
+    }
+
+    /// Whether slots aiming at classes `a` and `b` draw their candidates
+    /// from the same distribution: neither has a proposal of its own (or
+    /// both are the same class) and their severity bands are equal (or
+    /// both absent). Only then may a candidate drawn for one fill the
+    /// other's quota without changing either class's distribution.
+    pub fn same_draws(&self, a: &str, b: &str) -> bool {
+        match self {
+            Balance::Rejection {
+                severity_bands,
+                proposals,
+                ..
+            } => {
+                a == b
+                    || (!proposals.contains_key(a)
+                        && !proposals.contains_key(b)
+                        && severity_bands.get(a) == severity_bands.get(b))
+            }
+            _ => a == b,
         }
     }
 
@@ -499,6 +548,10 @@ fn default_screen_draws() -> u32 {
 
 fn default_classes() -> Vec<String> {
     d::REGIME_CLASSES.iter().map(|s| s.to_string()).collect()
+}
+
+fn default_keep_any() -> bool {
+    true
 }
 
 fn default_max_attempts() -> u32 {
