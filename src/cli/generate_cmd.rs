@@ -53,7 +53,9 @@ pub struct GenerateArgs {
     /// `output.waveforms` is true).
     #[arg(long)]
     pub waveforms: bool,
-    /// Scenarios per resumable chunk (does not change the data).
+    /// Scenarios per resumable chunk (does not change the data; rounded up
+    /// to a multiple of 16 for a recipe whose rejection balancing keeps
+    /// misses for other slots).
     #[arg(long, hide = true, default_value_t = DEFAULT_CHUNK_SCENARIOS)]
     pub chunk_scenarios: u64,
 }

@@ -418,8 +418,12 @@ impl Default for SplitFractions {
 ///   `classes[i mod len]`; the pipeline simulates candidate attempts
 ///   0, 1, … (fresh parameter draws, see
 ///   [`crate::Sampler::sample_attempt`]) until one lands in the target
-///   class or `max_attempts` are spent (then the last is kept and the miss
-///   recorded). Decided per slot, so it is deterministic and shard-proof.
+///   class or `max_attempts` are spent (then the last miss is kept and
+///   recorded). With `keep_any`, a miss fills another open slot of its
+///   group of [`crate::defaults::KEEP_ANY_GROUP_SLOTS`] whose target it
+///   hit when both targets draw alike ([`Balance::same_draws`]); a group is
+///   decided on its own, in slot order, so it is deterministic and
+///   shard-proof.
 ///   With `severity_bands`, draws whose linear orbit-to-gap ratio lies
 ///   outside the target class's band are discarded before simulation (a
 ///   cheap frequency-domain solve), which makes the rare classes reachable
