@@ -89,8 +89,13 @@ const PANIC_KIND: &str = "solver_error";
 /// that panics).
 pub(super) type Simulator<'s> = &'s dyn Fn(&RubScenario) -> Result<RubRun, RubError>;
 
+/// The "kind" of a candidate stopped because it could no longer be kept
+/// ([`RubError::NotWanted`]): not a failure, never recorded as one.
+pub(super) const NOT_WANTED: &str = "not_wanted";
+
 fn failure_kind(e: &RubError) -> &'static str {
     match e {
+        RubError::NotWanted { .. } => NOT_WANTED,
         RubError::CasingBreach { .. } => "casing_breach",
         RubError::NonFinite { .. } => "non_finite",
         RubError::InvalidParameter { .. } => "invalid_scenario",
@@ -160,15 +165,26 @@ fn run_group_with(
     ex: &mut FeatureExtractor,
     sim: Simulator,
 ) -> Vec<SlotResult> {
-    select_group(ctx, group, sim)
+    select_group(ctx, group, sim, |c, split| kept_rows(ctx, &c, split, ex))
         .into_iter()
-        .map(|s| slot_result(ctx, s, ex))
+        .map(slot_result)
         .collect()
 }
 
-/// The rows of a slot's kept candidate, or the failure of its measurement
+/// A kept candidate's rows and regime, or the failure of its measurement
 /// and feature stage.
-fn slot_result(ctx: &RunContext, s: Selection, ex: &mut FeatureExtractor) -> SlotResult {
+type KeptRows = Result<(Vec<Row>, Vec<Row>, &'static str), Box<Failure>>;
+
+fn kept_rows(ctx: &RunContext, c: &Candidate, split: Split, ex: &mut FeatureExtractor) -> KeptRows {
+    catch_panic("the measurement and feature stage", || {
+        rows_of(ctx, c, split, ex)
+    })
+    .unwrap_or_else(|reason| Err(Box::new(failure(&c.params, split, PANIC_KIND, reason))))
+    .map(|(rows, waveform_rows)| (rows, waveform_rows, c.run.truth.regime.as_str()))
+}
+
+/// A slot's result from its selection.
+fn slot_result(s: Selection<KeptRows>) -> SlotResult {
     let mut result = SlotResult {
         index: s.index,
         split: s.split,
@@ -179,21 +195,15 @@ fn slot_result(ctx: &RunContext, s: Selection, ex: &mut FeatureExtractor) -> Slo
         candidates: s.candidates,
         target_met: None,
     };
-    if let Some(c) = s.kept {
-        let split = s.split;
-        let rows = catch_panic("the measurement and feature stage", || {
-            rows_of(ctx, &c, split, ex)
-        })
-        .unwrap_or_else(|reason| Err(Box::new(failure(&c.params, split, PANIC_KIND, reason))));
-        match rows {
-            Ok((rows, waveform_rows)) => {
-                result.waveform_rows = waveform_rows;
-                result.regime = Some(c.run.truth.regime.as_str());
-                result.target_met = s.target_met;
-                result.rows = rows;
-            }
-            Err(f) => result.failures.push(*f),
+    match s.kept {
+        Some(Ok((rows, waveform_rows, regime))) => {
+            result.rows = rows;
+            result.waveform_rows = waveform_rows;
+            result.regime = Some(regime);
+            result.target_met = s.target_met;
         }
+        Some(Err(f)) => result.failures.push(*f),
+        None => {}
     }
     result
 }
@@ -305,7 +315,7 @@ pub fn scenario_sample(recipe: &Recipe, index: u64) -> Result<ScenarioSample, St
     let ctx = RunContext::new(recipe);
     let split = split_of(recipe, index);
     let group = group_of(index, recipe.balance.group_slots(), recipe.scenarios);
-    let selection = select_group(&ctx, group.clone(), &simulate)
+    let selection = select_group(&ctx, group.clone(), &simulate, |c, _| c)
         .into_iter()
         .nth((index - group.start) as usize)
         .expect("a slot's group holds it");

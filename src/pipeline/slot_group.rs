@@ -4,7 +4,10 @@
 //! Each slot aims at a target class and simulates candidates (fresh
 //! parameter draws of its own stream, pre-screened by its target's
 //! severity band) until one lands in that class or its `max_attempts` are
-//! spent. With `balance.keep_any`, the slots of one group of
+//! spent (a candidate that can no longer be kept anywhere stops as soon as
+//! its analysis window shows it, [`crate::solve::rub::Integration::give_up_unless`],
+//! except a slot's last, which runs to the end to be its fallback). With
+//! `balance.keep_any`, the slots of one group of
 //! [`KEEP_ANY_GROUP_SLOTS`] consecutive global indices are filled together,
 //! in rounds: every slot still open simulates one candidate; then, in slot
 //! order, each hit fills its own slot and each miss fills the first open
@@ -31,21 +34,25 @@
 //! [`KEEP_ANY_GROUP_SLOTS`]: generators::defaults::KEEP_ANY_GROUP_SLOTS
 
 use super::failures::Failure;
-use super::run_scenario::{Candidate, RunContext, Simulator, draw_params, failure, run_candidate};
+use super::run_scenario::{
+    Candidate, NOT_WANTED, RunContext, Simulator, draw_params, failure, run_candidate,
+};
 use super::scenario_build::{rub_scenario, with_ambient};
 use super::severity::{in_band, linear_orbit_gap_ratio};
 use super::split_plan::split_of;
+use crate::solve::rub::{Regime, RegimeSet};
 use generators::{Balance, Sampler, Split, rejection_target};
 use std::ops::Range;
 
-/// What one slot of a group ends with.
-pub(super) struct Selection {
+/// What one slot of a group ends with: `T` is what the caller made of the
+/// kept candidate ([`select_group`]'s `finish`).
+pub(super) struct Selection<T> {
     /// Slot index.
     pub index: u64,
     /// Its split.
     pub split: Split,
-    /// The kept candidate (None if every candidate failed).
-    pub kept: Option<Candidate>,
+    /// The kept candidate, finished (None if every candidate failed).
+    pub kept: Option<T>,
     /// Whether the kept candidate hit the slot's target (None without a
     /// target).
     pub target_met: Option<bool>,
@@ -64,8 +71,8 @@ pub fn group_of(index: u64, group_slots: u64, scenarios: u64) -> Range<u64> {
 }
 
 /// One slot's state through the rounds.
-struct Slot<'c> {
-    sel: Selection,
+struct Slot<'c, T> {
+    sel: Selection<T>,
     target: Option<&'c str>,
     band: Option<[f64; 2]>,
     proposal: Option<&'c Sampler<'c>>,
@@ -77,7 +84,7 @@ struct Slot<'c> {
     fallback: Option<Candidate>,
 }
 
-impl<'c> Slot<'c> {
+impl<'c, T> Slot<'c, T> {
     fn new(ctx: &'c RunContext, index: u64) -> Self {
         let target = rejection_target(&ctx.recipe.balance, index);
         let band = target.and_then(|t| ctx.recipe.balance.severity_band(t));
@@ -108,8 +115,17 @@ impl<'c> Slot<'c> {
     }
 
     /// Draws (past pre-screening) and simulates the slot's next candidate;
-    /// a failed one is recorded and gives None.
-    fn next_candidate(&mut self, ctx: &RunContext, sim: Simulator) -> Option<Candidate> {
+    /// a failed one is recorded and gives None, and so does one stopped
+    /// because its window ruled out every class in `wanted` (only asked
+    /// for when the slot has attempts left after this one, so that the
+    /// slot's last candidate always runs to the end as its fallback).
+    fn next_candidate(
+        &mut self,
+        ctx: &RunContext,
+        sim: Simulator,
+        wanted: RegimeSet,
+        attempts: u32,
+    ) -> Option<Candidate> {
         let index = self.sel.index;
         loop {
             let params = draw_params(ctx, self.proposal, index, self.draw);
@@ -124,7 +140,10 @@ impl<'c> Slot<'c> {
                 continue;
             }
             self.sel.candidates += 1;
-            let scenario = with_ambient(scenario, &params, ctx.recipe);
+            let mut scenario = with_ambient(scenario, &params, ctx.recipe);
+            if self.sel.candidates < attempts {
+                scenario.integration.give_up_unless = wanted;
+            }
             return match run_candidate(sim, &scenario) {
                 Ok(run) => Some(Candidate {
                     measurement: ctx.sampler.measurement(index, params.attempt),
@@ -133,6 +152,7 @@ impl<'c> Slot<'c> {
                     run,
                     severity,
                 }),
+                Err((NOT_WANTED, _)) => None,
                 Err((kind, reason)) => {
                     let f = failure(&params, self.sel.split, kind, reason);
                     self.sel.failures.push(f);
@@ -146,10 +166,18 @@ impl<'c> Slot<'c> {
         self.target.is_none_or(|t| t == c.run.truth.regime.as_str())
     }
 
-    /// Keeps `c`: a candidate of this slot's own stream as it is, one of
-    /// another slot's under this slot's identity (scenario index, split,
-    /// target, measurement), its parameters and runs untouched.
-    fn keep(&mut self, ctx: &RunContext, mut c: Candidate, target_met: bool) {
+    /// Keeps `c`, finished by `finish` at once (so that its run is not
+    /// held while the group goes on): a candidate of this slot's own stream
+    /// as it is, one of another slot's under this slot's identity
+    /// (scenario index, split, target, measurement), its parameters and run
+    /// untouched.
+    fn keep(
+        &mut self,
+        ctx: &RunContext,
+        mut c: Candidate,
+        target_met: bool,
+        finish: &mut impl FnMut(Candidate, Split) -> T,
+    ) {
         let index = self.sel.index;
         if c.source_slot != index {
             c.params.scenario_index = index;
@@ -158,8 +186,33 @@ impl<'c> Slot<'c> {
             c.measurement = ctx.sampler.measurement(index, c.params.attempt);
         }
         self.sel.target_met = self.target.map(|_| target_met);
-        self.sel.kept = Some(c);
+        self.sel.kept = Some(finish(c, self.sel.split));
     }
+}
+
+/// The classes a candidate of slot `k` can be kept in, at the start of a
+/// round: its own target, and the targets of the open slots that draw
+/// alike (every regime when the slot has no target, or one that is not a
+/// regime).
+fn wanted_by<T>(balance: &Balance, slots: &[Slot<T>], k: usize) -> RegimeSet {
+    let regime = |t: &str| Regime::ALL.into_iter().find(|r| r.as_str() == t);
+    let Some(own) = slots[k].target else {
+        return RegimeSet::ALL;
+    };
+    let mut wanted = Vec::new();
+    for t in slots
+        .iter()
+        .filter(|s| s.sel.kept.is_none())
+        .filter_map(|s| s.target)
+        .filter(|t| *t == own || balance.same_draws(own, t))
+        .chain([own])
+    {
+        match regime(t) {
+            Some(r) => wanted.push(r),
+            None => return RegimeSet::ALL,
+        }
+    }
+    RegimeSet::of(&wanted)
 }
 
 /// Candidates per slot the recipe allows.
@@ -171,26 +224,34 @@ fn attempts_of(balance: &Balance) -> u32 {
 }
 
 /// Selects the kept candidate of every slot of `group` (see the module
-/// docs), in slot order.
-pub(super) fn select_group(ctx: &RunContext, group: Range<u64>, sim: Simulator) -> Vec<Selection> {
+/// docs), in slot order; `finish(candidate, split)` turns each kept
+/// candidate into what the caller keeps, as soon as it is kept.
+pub(super) fn select_group<T>(
+    ctx: &RunContext,
+    group: Range<u64>,
+    sim: Simulator,
+    mut finish: impl FnMut(Candidate, Split) -> T,
+) -> Vec<Selection<T>> {
     let balance = &ctx.recipe.balance;
     let attempts = attempts_of(balance);
-    let mut slots: Vec<Slot> = group.map(|i| Slot::new(ctx, i)).collect();
+    let mut slots: Vec<Slot<T>> = group.map(|i| Slot::new(ctx, i)).collect();
     while slots.iter().any(|s| s.open(attempts)) {
-        let mut drawn: Vec<(usize, Candidate)> = Vec::new();
+        let wanted: Vec<RegimeSet> = (0..slots.len())
+            .map(|k| wanted_by(balance, &slots, k))
+            .collect();
+        // Hits are kept (and finished) at once: each fills its own slot
+        // whatever the round's other candidates do, and its run is not
+        // held while the round goes on. Misses wait for the round's end.
+        let mut misses = Vec::new();
         for (k, s) in slots.iter_mut().enumerate() {
             if s.open(attempts)
-                && let Some(c) = s.next_candidate(ctx, sim)
+                && let Some(c) = s.next_candidate(ctx, sim, wanted[k], attempts)
             {
-                drawn.push((k, c));
-            }
-        }
-        let mut misses = Vec::new();
-        for (k, c) in drawn {
-            if slots[k].hit_by(&c) {
-                slots[k].keep(ctx, c, true);
-            } else {
-                misses.push((k, c));
+                if s.hit_by(&c) {
+                    s.keep(ctx, c, true, &mut finish);
+                } else {
+                    misses.push((k, c));
+                }
             }
         }
         for (k, c) in misses {
@@ -200,7 +261,7 @@ pub(super) fn select_group(ctx: &RunContext, group: Range<u64>, sim: Simulator) 
                 s.sel.kept.is_none() && s.target == Some(regime) && balance.same_draws(own, regime)
             });
             match taker {
-                Some(j) => slots[j].keep(ctx, c, true),
+                Some(j) => slots[j].keep(ctx, c, true, &mut finish),
                 None => slots[k].fallback = Some(c),
             }
         }
@@ -212,7 +273,7 @@ pub(super) fn select_group(ctx: &RunContext, group: Range<u64>, sim: Simulator) 
                 && let Some(c) = s.fallback.take()
             {
                 let met = s.hit_by(&c);
-                s.keep(ctx, c, met);
+                s.keep(ctx, c, met, &mut finish);
             }
             s.sel
         })

@@ -17,6 +17,7 @@ mod eccentric_regimes;
 mod energy_balance;
 mod foundation;
 mod friction_regularisation;
+mod give_up;
 mod linear_and_jeffcott;
 mod paper_regimes;
 mod time_step;

@@ -48,6 +48,13 @@ pub enum RubError {
         /// Disk whirl radius at the breach, m.
         whirl_radius_m: f64,
     },
+    /// The analysis window ruled out every regime the run was wanted for
+    /// ([`crate::solve::rub::Integration::give_up_unless`]); not a failure.
+    #[error("stopped at t = {time_s:.4} s: the analysis window rules out every wanted regime")]
+    NotWanted {
+        /// Time of the stop, s.
+        time_s: f64,
+    },
 }
 
 impl RubError {

@@ -44,7 +44,7 @@ pub use frame_load_response::FrameLoadResponse;
 pub use ground_truth::{GroundTruth, WHIRL_DIRECTION_SHARE, WhirlDirection, ground_truth};
 pub use history::{History, Sample};
 pub use periodicity::Periodicity;
-pub use regime::Regime;
+pub use regime::{Regime, RegimeSet};
 pub use rotor_plant::{FoundationMotion, RotorPlant};
 pub use rub_class::{RubClass, RubSeverity};
 pub use run::{RubRun, RunStats, simulate, simulate_from};

@@ -5,6 +5,7 @@ use super::continuation::RunEnd;
 use super::error::RubError;
 use super::ground_truth::ground_truth;
 use super::history::{History, Sample};
+use super::regime::{RegimeSet, WindowTally};
 use super::run::{RubRun, RunClock, RunStats};
 use super::scenario::RubScenario;
 
@@ -22,6 +23,10 @@ pub(crate) struct Recorder {
     pub(crate) stats: RunStats,
     clock: RunClock,
     breach_penetration_m: f64,
+    /// What the run is wanted for, and the window's contacts so far.
+    wanted: RegimeSet,
+    tally: WindowTally,
+    dt_s: f64,
 }
 
 impl Recorder {
@@ -36,6 +41,9 @@ impl Recorder {
             stats: RunStats::default(),
             clock: RunClock::new(scenario),
             breach_penetration_m: scenario.breach_penetration_m,
+            wanted: i.give_up_unless,
+            tally: WindowTally::default(),
+            dt_s: i.dt_s,
         }
     }
 
@@ -59,7 +67,19 @@ impl Recorder {
             });
         }
         self.history.push(s);
-        Ok(self.clock.tick(self.history.len() - 1, s.time_s, radius))
+        let index = self.history.len() - 1;
+        let done = self.clock.tick(index, s.time_s, radius);
+        if self.wanted != RegimeSet::ALL
+            && let Some((start, start_s, end_s)) = self.clock.window()
+            && index >= start
+        {
+            self.tally.push(s.nodes_in_contact > 0);
+            let max_samples = ((end_s - start_s) / self.dt_s).ceil() + 2.0;
+            if !done && self.tally.rules_out(self.wanted, max_samples) {
+                return Err(RubError::NotWanted { time_s: s.time_s });
+            }
+        }
+        Ok(done)
     }
 
     /// Close the run: window, steady-state flag and ground truth.

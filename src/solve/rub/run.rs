@@ -234,6 +234,8 @@ pub(crate) struct RunClock {
     max_duration_s: f64,
     analysis_revolutions: usize,
     window: Option<(usize, f64)>,
+    /// Time of the window's first sample, s (once it has begun).
+    window_start_s: f64,
     steady: bool,
 }
 
@@ -247,6 +249,7 @@ impl RunClock {
             max_duration_s: s.integration.max_duration_s,
             analysis_revolutions: s.integration.analysis_revolutions,
             window: None,
+            window_start_s: f64::NAN,
             steady: false,
         }
     }
@@ -266,13 +269,22 @@ impl RunClock {
                 if steady && t_s >= self.min_settle_s {
                     self.steady = true;
                     self.window = Some((index, t_s + self.window_s()));
+                    self.window_start_s = t_s;
                 }
             }
             if self.window.is_none() && t_s >= self.max_duration_s - self.window_s() {
                 self.window = Some((index, self.max_duration_s));
+                self.window_start_s = t_s;
             }
         }
         matches!(self.window, Some((_, end)) if t_s >= end - 1e-12)
+    }
+
+    /// The analysis window once it has begun: (first sample index, its
+    /// time, the window's end time), s.
+    pub(crate) fn window(&self) -> Option<(usize, f64, f64)> {
+        self.window
+            .map(|(start, end_s)| (start, self.window_start_s, end_s))
     }
 
     pub(crate) fn finish(&self, len: usize) -> (usize, bool) {

@@ -15,6 +15,7 @@
 use super::defaults;
 use super::error::{RubError, check};
 use super::frame_load::FrameLoad;
+use super::regime::RegimeSet;
 use super::steady::SteadySettings;
 use crate::contact::{ClearanceGeometry, Friction, RigidRing};
 use crate::model::casing::CasingParams;
@@ -114,6 +115,11 @@ pub struct Integration {
     pub analysis_revolutions: usize,
     /// Steady-state detector.
     pub steady: SteadySettings,
+    /// Stop the run with [`RubError::NotWanted`] as soon as its analysis
+    /// window rules out every regime of this set (a rejection-balanced
+    /// dataset's candidate that can no longer be kept); [`RegimeSet::ALL`],
+    /// the default, never stops.
+    pub give_up_unless: RegimeSet,
 }
 
 impl Integration {
@@ -146,6 +152,7 @@ impl Default for Integration {
             max_duration_s: 20.0,
             analysis_revolutions: 30,
             steady: SteadySettings::default(),
+            give_up_unless: RegimeSet::ALL,
         }
     }
 }
