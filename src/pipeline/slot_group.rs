@@ -204,7 +204,7 @@ fn wanted_by<T>(balance: &Balance, slots: &[Slot<T>], k: usize) -> RegimeSet {
         .iter()
         .filter(|s| s.sel.kept.is_none())
         .filter_map(|s| s.target)
-        .filter(|t| *t == own || balance.same_draws(own, t))
+        .filter(|t| balance.same_draws(own, t))
         .chain([own])
     {
         match regime(t) {
@@ -257,9 +257,14 @@ pub(super) fn select_group<T>(
         for (k, c) in misses {
             let regime = c.run.truth.regime.as_str();
             let own = slots[k].target.unwrap_or(regime);
-            let taker = slots.iter().position(|s| {
-                s.sel.kept.is_none() && s.target == Some(regime) && balance.same_draws(own, regime)
-            });
+            let taker = balance
+                .same_draws(own, regime)
+                .then(|| {
+                    slots
+                        .iter()
+                        .position(|s| s.sel.kept.is_none() && s.target == Some(regime))
+                })
+                .flatten();
             match taker {
                 Some(j) => slots[j].keep(ctx, c, true, &mut finish),
                 None => slots[k].fallback = Some(c),
